@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(terraforce_bench ${bench_srcs})
+target_link_libraries(terraforce_bench PRIVATE terraforce_io benchmark::benchmark_main)
+set_target_properties(terraforce_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
