@@ -130,21 +130,26 @@ ControlStatus ForceController::step(const ControlInput& in, ControlOutput& out) 
     double x_raw = integrator_candidate;
     if (p.order >= 1) x_raw += p.A1 * e;
     if (p.order >= 2) x_raw += p.A2 * derivative_;
-    x = std::clamp(x_raw, x_prev - p.max_step, x_prev + p.max_step);
-    if (x != x_raw) status = ControlStatus::kStepLimited;
-    const double x_step_limited = x;
-    x = std::clamp(x, -p.max_correction, p.max_correction);
-    if (x != x_step_limited) status = ControlStatus::kRangeLimited;
+    const double dx_raw = x_raw - x_prev;
+    const double dx = std::clamp(dx_raw, -p.max_step, p.max_step);
+    if (dx != dx_raw) status = ControlStatus::kStepLimited;
+    x = x_prev + dx;
+    if (std::abs(x) > p.max_correction) {
+      x = std::clamp(x, -p.max_correction, p.max_correction);
+      status = ControlStatus::kRangeLimited;
+    }
 
     if (p.order == 0) {
       integrator_ = x;  // the integrator is x_f itself: it holds the clipped value
     } else {
-      // Conditional integration: while clipped, do not integrate further in the clipped
-      // direction; the integral part itself never exceeds the range.
-      const double clipped = x_raw - x;  // > 0: output wanted more than allowed
-      const bool winds = (clipped > 0.0 && integral_step > 0.0) ||
-                         (clipped < 0.0 && integral_step < 0.0);
-      if (!winds) integrator_ = integrator_candidate;
+      // Anti-windup: while clipped, the integral part follows the integration only up to the
+      // clipped output (never beyond it, never pushed back below its last value), so it
+      // neither winds up nor slows a rate-limited approach.
+      const double clipped = x_raw - x;  // > 0: the output wanted more than allowed
+      double next = integrator_candidate;
+      if (clipped > 0.0) next = std::min(next, std::max(integrator_, x));
+      if (clipped < 0.0) next = std::max(next, std::min(integrator_, x));
+      integrator_ = next;
       integrator_ = std::clamp(integrator_, -p.max_correction, p.max_correction);
     }
   }
