@@ -294,7 +294,7 @@ class Loader {
   Origins origins_;
 };
 
-Scenario finish(Scenario s, Loader& loader, const std::vector<std::string>& overrides) {
+Scenario finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides) {
   for (const auto& kv : overrides) loader.apply_override(kv);
   s.controller.cycle = s.robot.cycle;  // the controller runs at the RSI cycle
   try {
@@ -331,14 +331,14 @@ Scenario load_scenario(const std::filesystem::path& path, const std::vector<std:
   s.name = path.stem().string();
   Loader loader(s);
   loader.load_file(path);
-  return finish(std::move(s), loader, overrides);
+  return finish(s, loader, overrides);
 }
 
 Scenario default_scenario(const std::vector<std::string>& overrides) {
   Scenario s;
   s.name = "default";
   Loader loader(s);
-  return finish(std::move(s), loader, overrides);
+  return finish(s, loader, overrides);
 }
 
 std::string to_yaml(const Scenario& scenario) {
