@@ -15,6 +15,7 @@ std::optional<Violation> check(const StiffnessEstimatorParams& p, std::string_vi
       .positive("surface_threshold", p.surface_threshold)
       .positive("min_deflection", p.min_deflection)
       .positive("dz_deadband", p.dz_deadband)
+      .positive("df_deadband", p.df_deadband)
       .positive("p0", p.p0)
       .positive("c_min_ratio", p.c_min_ratio)
       .finite("c_max_ratio", p.c_max_ratio)
@@ -83,8 +84,10 @@ double SoilStiffnessEstimator::update(double f_mea, double r_wh, bool setting_ph
     return c_est_;
   }
   const double dz = r_wh - r_anchor_;
-  if (std::abs(dz) < params_.dz_deadband) return c_est_;
-  rls_.update(dz, f_mea - f_anchor_);
+  const double df = f_mea - f_anchor_;
+  if (std::abs(dz) < params_.dz_deadband && std::abs(df) < params_.df_deadband) return c_est_;
+  if (dz == 0.0) return c_est_;  // a force change without motion: not the soil's stiffness
+  rls_.update(dz, df);
   bound();
   c_est_ = rls_.estimate();
   r_anchor_ = r_wh;

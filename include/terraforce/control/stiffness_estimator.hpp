@@ -61,11 +61,15 @@ struct StiffnessEstimatorParams {
   double lambda = AacParams{}.lambda;  //!< RLS forgetting factor, (0, 1]
   double surface_threshold = 10.0;     //!< [N] first-contact force that fixes r_sur (paper: 10 N)
   /// Secant: below this deflection r_wh - r_sur [m] the regressor is too small to be
-  /// informative (noise / deflection blows up), so c_est = c0 is reported and no update made.
-  double min_deflection = 0.5e-3;
-  /// Incremental: a position increment [m] smaller than this is accumulated, not used, so that
-  /// force noise over a tiny dz cannot drive the estimate (1.5 N noise vs 10 N at 1e5 N/m).
+  /// informative, so c_est = c0 is reported and no update made. 50 um: a hard soil
+  /// (2e6 N/m) carries 200 N at 0.1 mm, and its gain must be scheduled down from the start.
+  double min_deflection = 0.05e-3;
+  /// Incremental: an increment is used once |dz| >= dz_deadband [m] or |dF| >= df_deadband [N]
+  /// (whichever comes first; below both it is accumulated), so that force noise over a tiny
+  /// step cannot drive the estimate (1.5 N noise vs 10 N at 0.1 mm and 1e5 N/m) and a hard
+  /// soil, whose wheel hardly moves, is still estimated from its force changes.
   double dz_deadband = 0.1e-3;
+  double df_deadband = 20.0;  //!< ~10 sigma of the 1.5 N sensor noise [N]
   /// Initial RLS covariance [1/m^2]: 1e8 gives the first 0.1 mm increment (or the first
   /// 0.5 mm deflection, weight 25) about as much weight as the prior c0.
   double p0 = 1.0e8;
@@ -82,7 +86,7 @@ struct StiffnessEstimatorParams {
 /// kSecant (paper eq. 24): `F_mea = c_est * (r_wh - r_sur)`; `r_sur` = `r_wh` at the first sample
 /// with `F_mea > surface_threshold` during the setting phase, kept until reset(). kIncremental:
 /// `F_mea - F_a = c_est * (r_wh - r_a)` between the last used sample a and now, used once
-/// `|r_wh - r_a| >= dz_deadband`, only while in contact (force above the threshold) after the
+/// `|r_wh - r_a| >= dz_deadband` or `|F_mea - F_a| >= df_deadband`, only while in contact (force above the threshold) after the
 /// surface was found. c_est is c0 until the first update and always in
 /// [c_min_ratio * c0, c_max_ratio * c0].
 class SoilStiffnessEstimator {
