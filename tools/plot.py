@@ -49,6 +49,7 @@ def plot_indent(result, out):
     b.set_title("force over depth")
     for ax in (a, b):
         ax.grid(alpha=0.3)
+    fig.tight_layout()
     save(fig, out)
 
 
