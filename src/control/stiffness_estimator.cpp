@@ -15,7 +15,7 @@ std::optional<Violation> check(const StiffnessEstimatorParams& p, std::string_vi
       .positive("surface_threshold", p.surface_threshold)
       .positive("min_deflection", p.min_deflection)
       .positive("dz_deadband", p.dz_deadband)
-      .positive("df_deadband", p.df_deadband)
+      .integer_range("increment_cycles", p.increment_cycles, 1, 1000000)
       .positive("p0", p.p0)
       .positive("c_min_ratio", p.c_min_ratio)
       .finite("c_max_ratio", p.c_max_ratio)
@@ -43,6 +43,7 @@ void SoilStiffnessEstimator::reset() noexcept {
   found_ = false;
   r_sur_ = 0.0;
   anchor_valid_ = false;
+  since_anchor_ = 0;
   r_anchor_ = 0.0;
   f_anchor_ = 0.0;
 }
@@ -72,26 +73,24 @@ double SoilStiffnessEstimator::update(double f_mea, double r_wh, bool setting_ph
     c_est_ = rls_.estimate();
     return c_est_;
   }
-  // Incremental (tangent) estimate between in-contact samples at least dz_deadband apart.
+  // Incremental (tangent) estimate over fixed intervals of in-contact samples.
   if (!contact) {
     anchor_valid_ = false;  // out of contact dF = 0 says nothing about the soil
     return c_est_;
   }
-  if (!anchor_valid_) {
+  if (!anchor_valid_ || ++since_anchor_ >= params_.increment_cycles) {
+    const double dz = r_wh - r_anchor_;
+    const bool use = anchor_valid_ && std::abs(dz) >= params_.dz_deadband;
+    if (use) {
+      rls_.update(dz, f_mea - f_anchor_);
+      bound();
+      c_est_ = rls_.estimate();
+    }
     anchor_valid_ = true;
+    since_anchor_ = 0;
     r_anchor_ = r_wh;
     f_anchor_ = f_mea;
-    return c_est_;
   }
-  const double dz = r_wh - r_anchor_;
-  const double df = f_mea - f_anchor_;
-  if (std::abs(dz) < params_.dz_deadband && std::abs(df) < params_.df_deadband) return c_est_;
-  if (dz == 0.0) return c_est_;  // a force change without motion: not the soil's stiffness
-  rls_.update(dz, df);
-  bound();
-  c_est_ = rls_.estimate();
-  r_anchor_ = r_wh;
-  f_anchor_ = f_mea;
   return c_est_;
 }
 

@@ -56,8 +56,9 @@ TEST(SoilStiffnessEstimator, ReportsC0UntilTheSurfaceIsFoundInTheSettingPhase) {
   EXPECT_EQ(est.update(10.5, 0.001, true), p.c0);
   EXPECT_TRUE(est.surface_found());
   EXPECT_EQ(est.surface(), 0.001);
-  // Still within 0.5 mm of the surface: c0.
-  EXPECT_EQ(est.update(50.0, 0.0014, false), p.c0);
+  // Still within min_deflection of the surface: c0; beyond it the estimate moves.
+  EXPECT_EQ(est.update(50.0, 0.001 + 0.8 * p.min_deflection, false), p.c0);
+  EXPECT_GT(est.update(50.0, 0.001 + 1.2 * p.min_deflection, false), 1.5 * p.c0);
   // The surface is kept for the rest of the run, even after leaving the setting phase.
   est.update(11.0, 0.0005, true);
   EXPECT_EQ(est.surface(), 0.001);
@@ -111,7 +112,7 @@ TEST(SoilStiffnessEstimator, SecantTracksAStepChangeOfStiffness) {
 }
 
 // The incremental (tangent) estimate needs no surface position, so it has no threshold bias;
-// the wheel oscillates in contact, increments of >= 0.1 mm are used.
+// the wheel oscillates in contact.
 TEST(SoilStiffnessEstimator, IncrementalConvergesToTrueStiffnessAndTracksAStep) {
   NoisySpring spring{2.0e5};
   StiffnessEstimatorParams p;
@@ -125,11 +126,26 @@ TEST(SoilStiffnessEstimator, IncrementalConvergesToTrueStiffnessAndTracksAStep) 
     }
   };
   run(0, 10000);
-  // Per update dF ~ 20 N against 2.1 N differential noise; ~200 effective updates -> ~1 %.
+  // Per 40 ms dF up to 50 N against 2.1 N differential noise; ~200 effective updates.
   EXPECT_NEAR(est.c_est(), 2.0e5, 0.04 * 2.0e5);
   spring.k = 5.0e4;
   run(10000, 20000);
   EXPECT_NEAR(est.c_est(), 5.0e4, 0.08 * 5.0e4);
+}
+
+// Hard soil: the wheel moves only +-50 um (+-100 N); increments over fixed intervals carry
+// no selection bias (a threshold on dF gave -24 % here).
+TEST(SoilStiffnessEstimator, IncrementalEstimatesAHardSoilFromForceIncrements) {
+  NoisySpring spring{2.0e6};
+  StiffnessEstimatorParams p;
+  p.kind = StiffnessEstimator::kIncremental;
+  SoilStiffnessEstimator est(p);
+  for (int i = 0; i < 10000; ++i) {
+    const double t = i * kTs;
+    const double z = kSurface + 1e-4 + 5e-5 * std::sin(2.0 * std::numbers::pi * 1.0 * t);
+    est.update(spring.force(z), z, true);
+  }
+  EXPECT_NEAR(est.c_est(), 2.0e6, 0.1 * 2.0e6);
 }
 
 TEST(SoilStiffnessEstimator, EstimateStaysPositiveAndBoundedOnGarbage) {

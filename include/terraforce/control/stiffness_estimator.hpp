@@ -64,12 +64,13 @@ struct StiffnessEstimatorParams {
   /// informative, so c_est = c0 is reported and no update made. 50 um: a hard soil
   /// (2e6 N/m) carries 200 N at 0.1 mm, and its gain must be scheduled down from the start.
   double min_deflection = 0.05e-3;
-  /// Incremental: an increment is used once |dz| >= dz_deadband [m] or |dF| >= df_deadband [N]
-  /// (whichever comes first; below both it is accumulated), so that force noise over a tiny
-  /// step cannot drive the estimate (1.5 N noise vs 10 N at 0.1 mm and 1e5 N/m) and a hard
-  /// soil, whose wheel hardly moves, is still estimated from its force changes.
-  double dz_deadband = 0.1e-3;
-  double df_deadband = 20.0;  //!< ~10 sigma of the 1.5 N sensor noise [N]
+  /// Incremental: increments are taken over a fixed interval of this many cycles (40 ms at
+  /// 4 ms), not when a threshold is crossed: a threshold on the noisy dF (or on dz in a force
+  /// loop) selects samples by their noise and biases the slope (-24 % seen on a hard soil).
+  int increment_cycles = 10;
+  /// Incremental: an interval with |dz| below this [m] carries no information beyond noise
+  /// (1 um is 0.1 N on 1e5 N/m against 2.1 N differential noise) and is skipped.
+  double dz_deadband = 1.0e-6;
   /// Initial RLS covariance [1/m^2]: 1e8 gives the first 0.1 mm increment (or the first
   /// 0.5 mm deflection, weight 25) about as much weight as the prior c0.
   double p0 = 1.0e8;
@@ -85,8 +86,8 @@ struct StiffnessEstimatorParams {
 ///
 /// kSecant (paper eq. 24): `F_mea = c_est * (r_wh - r_sur)`; `r_sur` = `r_wh` at the first sample
 /// with `F_mea > surface_threshold` during the setting phase, kept until reset(). kIncremental:
-/// `F_mea - F_a = c_est * (r_wh - r_a)` between the last used sample a and now, used once
-/// `|r_wh - r_a| >= dz_deadband` or `|F_mea - F_a| >= df_deadband`, only while in contact (force above the threshold) after the
+/// `F_mea - F_a = c_est * (r_wh - r_a)` over intervals of `increment_cycles` cycles, skipped
+/// when `|r_wh - r_a| < dz_deadband`, used only while in contact (force above the threshold) after the
 /// surface was found. c_est is c0 until the first update and always in
 /// [c_min_ratio * c0, c_max_ratio * c0].
 class SoilStiffnessEstimator {
@@ -117,6 +118,7 @@ class SoilStiffnessEstimator {
   bool found_ = false;
   double r_sur_ = 0.0;
   bool anchor_valid_ = false;  // incremental: last used sample (r_a, F_a) is in contact
+  int since_anchor_ = 0;       // cycles since the anchor
   double r_anchor_ = 0.0;
   double f_anchor_ = 0.0;
 };
