@@ -45,7 +45,7 @@ void BM_ControlStep(benchmark::State& state, ControllerType type) {
     const ControlStatus s = controller.step(in, out);
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(out);
-    z = out.x_f;  // robot follows the correction
+    z = out.x_f;       // robot follows the correction
     if (in.t > 8.0) {  // restart the transient now and then
       controller.reset();
       in.t = 0.0;

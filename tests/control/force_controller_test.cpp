@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "support/alloc_counter.hpp"
 #include "terraforce/core/error.hpp"
@@ -145,9 +146,9 @@ TEST(ForceControllerAc, ReachesSetpointWithTimeConstantOneOverA0k) {
 }
 
 struct Windows {
-  double early;    // |e| in the first cycle (the initial error)
-  double late;     // max |e| over the last 200 cycles
-  bool limited;    // a step or range limit was hit
+  double early;  // |e| in the first cycle (the initial error)
+  double late;   // max |e| over the last 200 cycles
+  bool limited;  // a step or range limit was hit
 };
 
 // Closed loop with a pure delay of n cycles at loop gain K = ratio * K_crit,
@@ -157,7 +158,7 @@ Windows run_delayed_loop(int n, double ratio, int cycles) {
   const double k_crit = 2.0 * std::sin(std::numbers::pi / (2.0 * (2.0 * n + 1.0)));
   ControllerParams p;
   p.A0 = ratio * k_crit / (k * kTs);
-  p.max_step = 1.0;        // the linear loop only; the range limit stops a divergence
+  p.max_step = 1.0;         // the linear loop only; the range limit stops a divergence
   p.max_correction = 0.01;  // 1000 N on the spring
   p.f_abort = 1.0e9;
   SpringLoop loop(p, k, n);
@@ -184,8 +185,8 @@ TEST(ForceControllerAc, DelayedLoopStableBelowCriticalGain) {
 TEST(ForceControllerAc, DelayedLoopDivergesAboveCriticalGain) {
   for (int n : {0, 1, 3, 5}) {
     const Windows w = run_delayed_loop(n, 1.2, 6000);
-    EXPECT_TRUE(w.limited) << n;              // grew until the range limit
-    EXPECT_GT(w.late, 5.0 * w.early) << n;   // a sustained oscillation at the limits
+    EXPECT_TRUE(w.limited) << n;            // grew until the range limit
+    EXPECT_GT(w.late, 5.0 * w.early) << n;  // a sustained oscillation at the limits
   }
 }
 
@@ -407,8 +408,10 @@ TEST(ForceController, ResetReproducesTheRunBitForBit) {
   ForceController fresh(p);
   ControlOutput a{}, b{};
   for (int i = 0; i < 500; ++i) {
-    const ControlInput in{i * kTs, 1e5 * first[static_cast<std::size_t>(i)], 200.0,
-                          first[static_cast<std::size_t>(i)], 0.0, 0.0, true};
+    const ControlInput in{i * kTs, 1e5 * first[static_cast<std::size_t>(i)],
+                          200.0,   first[static_cast<std::size_t>(i)],
+                          0.0,     0.0,
+                          true};
     (void)loop.controller.step(in, a);
     (void)fresh.step(in, b);
     ASSERT_EQ(a.x_f, b.x_f);
@@ -420,7 +423,7 @@ TEST(ForceController, ResetReproducesTheRunBitForBit) {
 
 TEST(ForceController, StepIsNoexceptAndAllocatesNothing) {
   static_assert(noexcept(std::declval<ForceController&>().step(std::declval<const ControlInput&>(),
-                                                              std::declval<ControlOutput&>())));
+                                                               std::declval<ControlOutput&>())));
   static_assert(noexcept(std::declval<ForceController&>().reset()));
   ControllerParams variants[4];
   variants[1].type = ControllerType::kAac;
@@ -441,7 +444,8 @@ TEST(ForceController, StepIsNoexceptAndAllocatesNothing) {
     for (int i = 0; i < 20000; ++i) {
       const double f = (z > 0.001 ? 1e5 * (z - 0.001) : 0.0) + noise(rng);
       const ControlInput in{i * kTs, i % 997 == 0 ? inputs_nan : f, i < 12000 ? 200.0 : 1500.0,
-                            z, std::min(1.0, i * 1e-4), 1.0, i < 5000};
+                            z,       std::min(1.0, i * 1e-4),       1.0,
+                            i < 5000};
       (void)c.step(in, out);
       z = out.x_f;
     }

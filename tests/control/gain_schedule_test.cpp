@@ -28,8 +28,7 @@ TEST(NfeGain, RegionsAcceptableTransitionalUnacceptable) {
   const double quarter = p.g0 + 0.25 * (p.g1 - p.g0);
   EXPECT_NEAR(nfe_gain(quarter, p), p.v0 + 0.5 * (p.v1 - p.v0), 1e-12);
   const double x = 0.3;
-  EXPECT_NEAR(nfe_gain(x, p), p.v0 + (p.v1 - p.v0) * std::sqrt((x - p.g0) / (p.g1 - p.g0)),
-              1e-12);
+  EXPECT_NEAR(nfe_gain(x, p), p.v0 + (p.v1 - p.v0) * std::sqrt((x - p.g0) / (p.g1 - p.g0)), 1e-12);
   // C: unacceptable, upper limit.
   EXPECT_EQ(nfe_gain(0.5, p), p.v1);
   EXPECT_EQ(nfe_gain(7.0, p), p.v1);

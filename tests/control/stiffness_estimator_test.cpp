@@ -13,9 +13,9 @@
 namespace terraforce::control {
 namespace {
 
-constexpr double kTs = 0.004;        // RSI cycle [s]
-constexpr double kNoiseStd = 1.5;    // sensor noise [N] (MODEL.md 5 default)
-constexpr double kSurface = 0.002;   // true soil surface z_s [m] (wheel-centre coordinate)
+constexpr double kTs = 0.004;       // RSI cycle [s]
+constexpr double kNoiseStd = 1.5;   // sensor noise [N] (MODEL.md 5 default)
+constexpr double kSurface = 0.002;  // true soil surface z_s [m] (wheel-centre coordinate)
 
 // Linear spring F = k (z - z_s) for z > z_s, else 0 (no tension), plus sensor noise.
 struct NoisySpring {

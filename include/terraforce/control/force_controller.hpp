@@ -30,9 +30,9 @@ struct ControllerParams {
   /// Order of A(s) = A0 + A1 s + A2 s^2 on the force error: 0 = I (paper), 1 = PI, 2 = PID.
   /// AAC requires 0 (its gain schedule adapts the integral action only).
   int order = 0;
-  double A0 = 2.0e-5;  //!< admittance [m/(N s)]: 1/(A0 k) = 0.5 s closed loop on 1e5 N/m
-  double A1 = 0.0;     //!< proportional admittance [m/N] (order >= 1)
-  double A2 = 0.0;     //!< derivative admittance [m s/N] (order 2)
+  double A0 = 2.0e-5;            //!< admittance [m/(N s)]: 1/(A0 k) = 0.5 s closed loop on 1e5 N/m
+  double A1 = 0.0;               //!< proportional admittance [m/N] (order >= 1)
+  double A2 = 0.0;               //!< derivative admittance [m s/N] (order 2)
   double derivative_tau = 0.02;  //!< time constant of the derivative's first-order filter [s]
   double max_step = 2.0e-4;      //!< max |x_f[k] - x_f[k-1]| [m] (0.05 m/s at 4 ms)
   double max_correction = 0.3;   //!< max |x_f| [m]
@@ -50,38 +50,38 @@ struct ControllerParams {
 
 /// One RSI cycle's measurements (only what a real testbench measures).
 struct ControlInput {
-  double t = 0.0;          //!< time [s] (only checked for finiteness; the cycle is fixed)
-  double f_mea = 0.0;      //!< measured vertical force [N], up positive
-  double f_des = 0.0;      //!< force setpoint [N]
-  double z_robot = 0.0;    //!< measured wheel-centre vertical position r_wh [m], down positive
-  double omega_cur = 0.0;  //!< wheel angular speed (current setpoint) [rad/s]
-  double omega_set = 0.0;  //!< steady-state angular speed setpoint [rad/s]
+  double t = 0.0;              //!< time [s] (only checked for finiteness; the cycle is fixed)
+  double f_mea = 0.0;          //!< measured vertical force [N], up positive
+  double f_des = 0.0;          //!< force setpoint [N]
+  double z_robot = 0.0;        //!< measured wheel-centre vertical position r_wh [m], down positive
+  double omega_cur = 0.0;      //!< wheel angular speed (current setpoint) [rad/s]
+  double omega_set = 0.0;      //!< steady-state angular speed setpoint [rad/s]
   bool setting_phase = false;  //!< surface detection happens only in the setting phase
 };
 
 /// One cycle's result. For AC the factors are neutral: k_NFE = 1, k_WMC = 0, k_NST = 1 and
 /// A_gain = A0; the stiffness estimate runs for both types (informative for AC).
 struct ControlOutput {
-  double x_f = 0.0;         //!< position correction [m], positive lowers the wheel
-  double dx = 0.0;          //!< x_f[k] - x_f[k-1] [m]
-  double error = 0.0;       //!< e = f_des - F_filtered [N]
-  double f_filtered = 0.0;  //!< low-passed measured force [N] (= f_mea when the filter is off)
-  double A_gain = 0.0;      //!< integral admittance used this cycle [m/(N s)]
-  double k_NFE = 1.0;       //!< NFE correction factor [-]
-  double k_WMC = 0.0;       //!< WMC correction factor [-]
-  double k_NST = 1.0;       //!< NST correction factor [-]
-  double c_est = 0.0;       //!< estimated soil stiffness [N/m]
+  double x_f = 0.0;            //!< position correction [m], positive lowers the wheel
+  double dx = 0.0;             //!< x_f[k] - x_f[k-1] [m]
+  double error = 0.0;          //!< e = f_des - F_filtered [N]
+  double f_filtered = 0.0;     //!< low-passed measured force [N] (= f_mea when the filter is off)
+  double A_gain = 0.0;         //!< integral admittance used this cycle [m/(N s)]
+  double k_NFE = 1.0;          //!< NFE correction factor [-]
+  double k_WMC = 0.0;          //!< WMC correction factor [-]
+  double k_NST = 1.0;          //!< NST correction factor [-]
+  double c_est = 0.0;          //!< estimated soil stiffness [N/m]
   bool surface_found = false;  //!< r_sur has been detected
 };
 
 /// Result of one step (never an exception in the loop). Precedence when several apply:
 /// kInvalidInput > kAborted > kRangeLimited > kStepLimited > kOk.
-enum class [[nodiscard]] ControlStatus {
-  kOk,
-  kStepLimited,   //!< |dx| was clipped to max_step
-  kRangeLimited,  //!< |x_f| was clipped to max_correction
-  kAborted,       //!< the force exceeded f_abort: retracting / holding until reset()
-  kInvalidInput   //!< a non-finite (or |v| > 1e12) input: nothing updated, last x_f held
+enum class [[nodiscard]] ControlStatus{
+    kOk,
+    kStepLimited,   //!< |dx| was clipped to max_step
+    kRangeLimited,  //!< |x_f| was clipped to max_correction
+    kAborted,       //!< the force exceeded f_abort: retracting / holding until reset()
+    kInvalidInput   //!< a non-finite (or |v| > 1e12) input: nothing updated, last x_f held
 };
 
 /// The force controller: AC or AAC (MODEL.md 6).

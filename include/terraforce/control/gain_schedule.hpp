@@ -30,11 +30,11 @@ struct AacParams {
   // WMC (eqs. 20-21).
   double vm = 1.0;  //!< WMC gain: k_WMC = vm * min(|omega_cur / omega_set|, 1) [-]
   // NST (eqs. 22-23): thresholds on c_NST = c_est / c0 [-] and the saturation values [-].
-  double gs = 0.1;  //!< soft soil threshold, in (0, 1)
-  double vs = 5.0;  //!< k_NST for c_NST <= gs (soft soil: raise the gain)
-  double gh = 5.0;  //!< hard soil threshold, > 1
-  double vh = 0.2;  //!< k_NST for c_NST >= gh (hard soil: lower the gain)
-  double c0 = 1.0e5;  //!< default (nominal) stiffness [N/m]; c_est before any estimate
+  double gs = 0.1;       //!< soft soil threshold, in (0, 1)
+  double vs = 5.0;       //!< k_NST for c_NST <= gs (soft soil: raise the gain)
+  double gh = 5.0;       //!< hard soil threshold, > 1
+  double vh = 0.2;       //!< k_NST for c_NST >= gh (hard soil: lower the gain)
+  double c0 = 1.0e5;     //!< default (nominal) stiffness [N/m]; c_est before any estimate
   double lambda = 0.99;  //!< RLS forgetting factor, (0, 1]; memory ~ 1/(1 - lambda) updates
   StiffnessEstimator estimator = StiffnessEstimator::kSecant;
 };

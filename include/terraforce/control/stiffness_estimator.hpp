@@ -87,9 +87,9 @@ struct StiffnessEstimatorParams {
 /// kSecant (paper eq. 24): `F_mea = c_est * (r_wh - r_sur)`; `r_sur` = `r_wh` at the first sample
 /// with `F_mea > surface_threshold` during the setting phase, kept until reset(). kIncremental:
 /// `F_mea - F_a = c_est * (r_wh - r_a)` over intervals of `increment_cycles` cycles, skipped
-/// when `|r_wh - r_a| < dz_deadband`, used only while in contact (force above the threshold) after the
-/// surface was found. c_est is c0 until the first update and always in
-/// [c_min_ratio * c0, c_max_ratio * c0].
+/// when `|r_wh - r_a| < dz_deadband`, used only while in contact (force above the threshold) after
+/// the surface was found. c_est is c0 until the first update and always in [c_min_ratio * c0,
+/// c_max_ratio * c0].
 class SoilStiffnessEstimator {
  public:
   /// Validates once; throws terraforce::ConfigError.
@@ -102,9 +102,9 @@ class SoilStiffnessEstimator {
   /// Back to the state before the first sample (surface unknown, c_est = c0).
   void reset() noexcept;
 
-  [[nodiscard]] double c_est() const noexcept { return c_est_; }       //!< [N/m]
+  [[nodiscard]] double c_est() const noexcept { return c_est_; }        //!< [N/m]
   [[nodiscard]] bool surface_found() const noexcept { return found_; }  //!< r_sur is fixed
-  [[nodiscard]] double surface() const noexcept { return r_sur_; }  //!< r_sur [m] once found
+  [[nodiscard]] double surface() const noexcept { return r_sur_; }      //!< r_sur [m] once found
   [[nodiscard]] const StiffnessEstimatorParams& params() const noexcept { return params_; }
 
  private:
