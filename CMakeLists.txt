@@ -63,7 +63,7 @@ find_package(Threads REQUIRED)
 terraforce_layer(core)
 terraforce_layer(model DEPS core)
 terraforce_layer(control DEPS core)
-terraforce_layer(sim DEPS model control)
+terraforce_layer(sim DEPS model control PUBLIC_LIBS fmt::fmt)
 terraforce_layer(fit DEPS model PUBLIC_LIBS Ceres::ceres)
 terraforce_layer(io DEPS sim fit PUBLIC_LIBS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 

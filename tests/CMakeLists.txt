@@ -18,6 +18,7 @@ foreach(layer core model control sim fit io)
       TERRAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       TERRAFORCE_CLI="$<TARGET_FILE:terraforce>")
     gtest_discover_tests(${layer}_${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                         TEST_PREFIX "${layer}."
                          DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()

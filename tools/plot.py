@@ -19,10 +19,18 @@ PHASE_COLORS = {0: "#e8f0fe", 1: "#fef7e0", 2: "#e6f4ea"}
 PHASE_NAMES = {0: "setting", 1: "drive", 2: "stop"}
 
 
+PHASE_CODES = {"setting": 0, "drive": 1, "stop": 2}
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    cols = {k: [float(r[k]) for r in rows] for k in rows[0].keys()} if rows else {}
+    cols = {}
+    for k in (rows[0].keys() if rows else []):
+        if k == "phase":
+            cols[k] = [PHASE_CODES.get(r[k], -1) for r in rows]
+        else:
+            cols[k] = [float(r[k]) for r in rows]
     return cols
 
 

@@ -308,22 +308,7 @@ Scenario finish(Scenario& s, Loader& loader, const std::vector<std::string>& ove
 }  // namespace
 
 void validate(const Scenario& s) {
-  Validator v;
-  v.merge(model::check(s.plant))
-      .merge(sim::check(s.robot))
-      .merge(sim::check(s.sensor))
-      .merge(control::check(s.controller))
-      .merge(sim::check(s.experiment));
-  if (v.ok()) {
-    const double ratio = s.robot.cycle / s.experiment.dt;
-    v.require(std::abs(ratio - std::round(ratio)) < 1e-9 * ratio && ratio >= 1.0 - 1e-9,
-              "experiment.dt", s.experiment.dt,
-              "robot.cycle = " + format_number(s.robot.cycle) + " must be a whole multiple of it");
-    // The semi-implicit robot integration needs omega_n dt well below 2.
-    v.require(2.0 * 3.14159265358979 * s.robot.f_n * s.experiment.dt < 0.5, "experiment.dt",
-              s.experiment.dt, "must be < 0.08 / robot.f_n (robot loop resolution)");
-  }
-  v.throw_if_invalid();
+  if (auto v = sim::check(s)) throw ConfigError(v->key, v->message);
 }
 
 Scenario load_scenario(const std::filesystem::path& path, const std::vector<std::string>& overrides) {

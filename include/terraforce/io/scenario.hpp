@@ -9,23 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "terraforce/control/force_controller.hpp"
-#include "terraforce/model/wheel_soil.hpp"
-#include "terraforce/sim/experiment_params.hpp"
-#include "terraforce/sim/robot.hpp"
-#include "terraforce/sim/sensor.hpp"
+#include "terraforce/sim/experiment.hpp"
 
 namespace terraforce::io {
 
-/// Everything one experiment needs.
-struct Scenario {
+/// Everything one experiment needs (sections soil, wheel, motion -> plant; robot; sensor;
+/// controller; experiment), with a name.
+struct Scenario : sim::ExperimentConfig {
   std::string name;  //!< `name:` key, else the file's stem
   std::string description;
-  model::WheelSoilParams plant;  //!< sections soil, wheel, motion
-  sim::RobotParams robot;
-  sim::SensorParams sensor;
-  control::ControllerParams controller;
-  sim::ExperimentParams experiment;
 };
 
 /// Loads `path` over the defaults, applies `overrides` ("key=value") in order, validates.
