@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -394,20 +396,34 @@ void Solve(const SoilFitOptions& options, const SoilFitProblem& problem,
   std::array<double, kN> se{};
   se.fill(std::numeric_limits<double>::quiet_NaN());
   {
+    // Own inverse of J^T J rather than ceres::Covariance: that one logs to stderr when the
+    // Jacobian is rank deficient, which is a warning of ours here, not an error.
     ceres::Problem p;
     make_problem(best_x, p);
-    ceres::Covariance::Options copt;
-    copt.algorithm_type = ceres::DENSE_SVD;
-    copt.null_space_rank = 0;  // a rank-deficient Jacobian is reported, not pseudo-inverted
-    copt.min_reciprocal_condition_number = 1e-14;
-    ceres::Covariance cov(copt);
-    std::vector<std::pair<const double*, const double*>> blocks{{best_x.data(), best_x.data()}};
-    std::array<double, kN * kN> m{};
-    if (cov.Compute(blocks, &p) && cov.GetCovarianceBlock(best_x.data(), best_x.data(), m.data())) {
-      const double n = static_cast<double>(problem.size());
-      const double s2 = 2.0 * best_cost / std::max(n - kN, 1.0);
-      out.covariance_ok = true;
-      for (std::size_t k = 0; k < kN; ++k) se[k] = c[k] * std::sqrt(std::max(m[k * kN + k], 0.0) * s2);
+    ceres::CRSMatrix jac;
+    double cost = 0.0;
+    Eigen::Matrix<double, kN, kN> jtj = Eigen::Matrix<double, kN, kN>::Zero();
+    if (p.Evaluate(ceres::Problem::EvaluateOptions{}, &cost, nullptr, nullptr, &jac)) {
+      for (int r = 0; r < jac.num_rows; ++r) {
+        Eigen::Matrix<double, kN, 1> row = Eigen::Matrix<double, kN, 1>::Zero();
+        for (int i = jac.rows[static_cast<std::size_t>(r)];
+             i < jac.rows[static_cast<std::size_t>(r) + 1]; ++i)
+          row(jac.cols[static_cast<std::size_t>(i)]) = jac.values[static_cast<std::size_t>(i)];
+        jtj.noalias() += row * row.transpose();
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kN, kN>> eig(jtj);
+      const auto& ev = eig.eigenvalues();  // ascending
+      if (eig.info() == Eigen::Success && ev(0) > 1e-14 * ev(kN - 1) && ev(0) > 0.0) {
+        const Eigen::Matrix<double, kN, kN> inv =
+            eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+        const double n = static_cast<double>(problem.size());
+        const double s2 = 2.0 * best_cost / std::max(n - kN, 1.0);
+        out.covariance_ok = true;
+        for (std::size_t k = 0; k < kN; ++k) {
+          const auto ik = static_cast<Eigen::Index>(k);
+          se[k] = c[k] * std::sqrt(std::max(inv(ik, ik), 0.0) * s2);
+        }
+      }
     }
   }
   out.std_error = SoilFitParams::from_array(se);
