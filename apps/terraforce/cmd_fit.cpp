@@ -116,8 +116,8 @@ void run(const FitCliOptions& o) {
       "# Fitted by terraforce fit from {} (RMS residual {:.4g} N, {}).\n"
       "# Paste as a scenario's soil: section; sigma_damp and z_g0 were fixed, not fitted.\n"
       "soil:\n  c1: {}\n  c20: {}\n  c2p: {}\n  d: {}\n  sigma_damp: {}\n  z_g0: {}\n",
-      o.data, s.rms_residual_N, s.termination, s.params.c1, s.params.c20, s.params.c2p,
-      s.params.d, sc.plant.soil.sigma_damp, sc.plant.soil.z_g0);
+      o.data, s.rms_residual_N, s.termination, s.params.c1, s.params.c20, s.params.c2p, s.params.d,
+      sc.plant.soil.sigma_damp, sc.plant.soil.z_g0);
 
   io::write_file_atomic(dir / "fit_series.csv", csv);
   io::write_file_atomic(dir / "soil.yaml", yaml);
@@ -127,11 +127,10 @@ void run(const FitCliOptions& o) {
   if (!o.no_plot) {
     // tools/plot_fit.py lives beside tools/plot.py.
     const auto script = std::filesystem::path(TERRAFORCE_PLOT_SCRIPT).parent_path() / "plot_fit.py";
-    const std::string cmd =
-        fmt::format("MPLBACKEND=Agg /usr/bin/python3 {} {} {} {} >&2", shell_quote(script.string()),
-                    shell_quote((dir / "fit_series.csv").string()),
-                    shell_quote((dir / "fit.json").string()),
-                    shell_quote((dir / "fit.png").string()));
+    const std::string cmd = fmt::format(
+        "MPLBACKEND=Agg /usr/bin/python3 {} {} {} {} >&2", shell_quote(script.string()),
+        shell_quote((dir / "fit_series.csv").string()), shell_quote((dir / "fit.json").string()),
+        shell_quote((dir / "fit.png").string()));
     if (!std::filesystem::exists(script) || std::system(cmd.c_str()) != 0)
       fmt::print(stderr, "terraforce: warning: plotting failed ({}); fit.json is written\n",
                  script.string());
@@ -165,8 +164,7 @@ void setup(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--max-iterations", opts->max_iterations, "Iterations per start")
       ->capture_default_str();
-  cmd->add_option("--hold-min", opts->hold_min,
-                  "Shortest hold [s] that counts for identifying d")
+  cmd->add_option("--hold-min", opts->hold_min, "Shortest hold [s] that counts for identifying d")
       ->capture_default_str();
   cmd->add_flag("--no-plot", opts->no_plot, "Skip fit.png");
   cmd->add_flag("--verbose", opts->verbose, "Print Ceres' progress per iteration");

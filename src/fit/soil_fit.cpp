@@ -3,7 +3,6 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -113,8 +112,9 @@ bool SoilFitOptions::IsValid(std::string* error) const {
   if (initial_guess) {
     const auto g = initial_guess->to_array();
     for (int k = 0; k < kN; ++k)
-      v.positive(std::string("initial_guess.") + SoilFitParams::names()[static_cast<std::size_t>(k)],
-                 g[static_cast<std::size_t>(k)]);
+      v.positive(
+          std::string("initial_guess.") + SoilFitParams::names()[static_cast<std::size_t>(k)],
+          g[static_cast<std::size_t>(k)]);
   }
   return v.is_valid(error);
 }
@@ -272,10 +272,9 @@ SoilFitParams SoilFitProblem::initial_guess() const {
 std::vector<double> SoilFitProblem::predict(const SoilFitParams& p, double max_step) const {
   const model::WheelSoil plant(with(p));
   std::vector<double> force(size());
-  const auto status =
-      model::run_prescribed(plant, motion_, max_step,
-                            [&](std::size_t i, const model::WheelSoilOutput& out,
-                                const model::SoilState&) { force[i] = out.force; });
+  const auto status = model::run_prescribed(plant, motion_, max_step,
+                                            [&](std::size_t i, const model::WheelSoilOutput& out,
+                                                const model::SoilState&) { force[i] = out.force; });
   if (status != model::PlantStatus::kOk)
     throw NumericalError("fit: the model produced a non-finite force");
   return force;
@@ -283,9 +282,9 @@ std::vector<double> SoilFitProblem::predict(const SoilFitParams& p, double max_s
 
 std::string SoilFitSummary::BriefReport() const {
   std::ostringstream s;
-  s << "Soil fit: " << termination << ", " << iterations << " iterations (start "
-    << best_start + 1 << " of " << num_starts << ", " << total_iterations << " in all), "
-    << num_samples << " samples, " << fmt_g(total_time_s, 3) << " s\n";
+  s << "Soil fit: " << termination << ", " << iterations << " iterations (start " << best_start + 1
+    << " of " << num_starts << ", " << total_iterations << " in all), " << num_samples
+    << " samples, " << fmt_g(total_time_s, 3) << " s\n";
   const auto p = params.to_array();
   const auto e = std_error.to_array();
   for (int k = 0; k < kN; ++k) {
@@ -299,8 +298,7 @@ std::string SoilFitSummary::BriefReport() const {
   return s.str();
 }
 
-void Solve(const SoilFitOptions& options, const SoilFitProblem& problem,
-           SoilFitSummary* summary) {
+void Solve(const SoilFitOptions& options, const SoilFitProblem& problem, SoilFitSummary* summary) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
   if (!options.IsValid(&error)) throw ConfigError(error);
@@ -327,8 +325,8 @@ void Solve(const SoilFitOptions& options, const SoilFitProblem& problem,
   solver.parameter_tolerance = options.parameter_tolerance;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.minimizer_progress_to_stdout = options.minimizer_progress_to_stdout;
-  solver.logging_type = options.minimizer_progress_to_stdout ? ceres::PER_MINIMIZER_ITERATION
-                                                             : ceres::SILENT;
+  solver.logging_type =
+      options.minimizer_progress_to_stdout ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
 
   auto make_problem = [&](std::array<double, kN>& x, ceres::Problem& p) {
     auto* cost = new ceres::AutoDiffCostFunction<ForceResidual, ceres::DYNAMIC, kN>(

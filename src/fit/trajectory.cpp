@@ -72,11 +72,10 @@ model::PrescribedMotion make_loading_trajectory(const LoadingTrajectoryOptions& 
     if (unload <= 0.0) {
       // The elastic deflection D - d_tot the soil shows at the end of this hold.
       double permanent = 0.0;
-      const auto status = model::run_prescribed(
-          soil, sample(knots, o.rate), max_step,
-          [&](std::size_t, const model::WheelSoilOutput&, const model::SoilState& s) {
-            permanent = s.permanent();
-          });
+      const auto status =
+          model::run_prescribed(soil, sample(knots, o.rate), max_step,
+                                [&](std::size_t, const model::WheelSoilOutput&,
+                                    const model::SoilState& s) { permanent = s.permanent(); });
       if (status != model::PlantStatus::kOk)
         throw NumericalError("trajectory: the model produced a non-finite force");
       unload = o.unload_fraction * std::max(depth - permanent, 0.0);

@@ -39,8 +39,7 @@ class CliFit : public ::testing::Test {
 
   Result run(const std::string& args) const {
     const std::string cmd = std::string(TERRAFORCE_CLI) + " " + args + " >" +
-                            (dir_ / "stdout.txt").string() + " 2>" +
-                            (dir_ / "stderr.txt").string();
+                            (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -49,7 +48,9 @@ class CliFit : public ::testing::Test {
     return r;
   }
 
-  std::string scenario() const { return std::string(TERRAFORCE_SOURCE_DIR) + "/examples/fit/synthetic.yaml"; }
+  std::string scenario() const {
+    return std::string(TERRAFORCE_SOURCE_DIR) + "/examples/fit/synthetic.yaml";
+  }
 
   /// Synthetic t,z,F data: trajectory -> indent --noise -> first three columns.
   fs::path make_data() const {
@@ -89,8 +90,8 @@ class CliFit : public ::testing::Test {
 TEST_F(CliFit, FitsSyntheticDataAndWritesResults) {
   const fs::path data = make_data();
   const fs::path out = dir_ / "out";
-  const Result r = run("fit --data " + data.string() + " --scenario " + scenario() + " --out " +
-                       out.string());
+  const Result r =
+      run("fit --data " + data.string() + " --scenario " + scenario() + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("Soil fit: CONVERGENCE"), std::string::npos) << r.out;
   const std::string json = slurp(out / "fit.json");

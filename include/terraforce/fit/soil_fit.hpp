@@ -30,10 +30,10 @@ namespace terraforce::fit {
 
 /// A measured press-in experiment: one sample per row of `t,z,F`.
 struct PressInData {
-  std::vector<double> t;  //!< time [s], strictly increasing
-  std::vector<double> z;  //!< depth of the wheel's lowest point below the measured surface [m]
-  std::vector<double> F;  //!< measured vertical force [N], up positive
-  std::string source;     //!< where the data came from (file name), for messages; may be empty
+  std::vector<double> t;   //!< time [s], strictly increasing
+  std::vector<double> z;   //!< depth of the wheel's lowest point below the measured surface [m]
+  std::vector<double> F;   //!< measured vertical force [N], up positive
+  std::string source;      //!< where the data came from (file name), for messages; may be empty
   std::vector<int> lines;  //!< file line of each sample (1-based) for messages; may be empty
 };
 
@@ -55,16 +55,16 @@ struct SoilFitParams {
 
 /// Solver settings. Every field has a default; check with IsValid() (Solve() does).
 struct SoilFitOptions {
-  int max_num_iterations = 200;       //!< per start
-  double function_tolerance = 1e-10;  //!< Ceres: relative cost change at convergence
-  double gradient_tolerance = 1e-12;  //!< Ceres: max-norm of the projected gradient
+  int max_num_iterations = 200;        //!< per start
+  double function_tolerance = 1e-10;   //!< Ceres: relative cost change at convergence
+  double gradient_tolerance = 1e-12;   //!< Ceres: max-norm of the projected gradient
   double parameter_tolerance = 1e-10;  //!< Ceres: relative step size
   /// Starts of the local optimisation: the guess from the data with the creep time constant
   /// d/c1 spread log-uniformly over [1e-2, 1e2] s (1 start: the guess alone). Best cost wins.
   int num_starts = 5;
   /// Largest sub-step of the forward model [s] (the scenario's experiment.dt).
   double max_step = 1.0e-3;
-  SoilFitParams lower_bound{1.0e3, 1.0, 1.0, 1.0e2};         //!< box on the parameters
+  SoilFitParams lower_bound{1.0e3, 1.0, 1.0, 1.0e2};          //!< box on the parameters
   SoilFitParams upper_bound{1.0e12, 1.0e11, 1.0e13, 1.0e14};  //!< box on the parameters
   /// Start here instead of the guess from the data (then creep spread around its d/c1).
   std::optional<SoilFitParams> initial_guess;
@@ -124,20 +124,20 @@ struct SoilFitSummary {
   /// NaN when the covariance could not be computed (rank deficient Jacobian).
   SoilFitParams std_error;
   bool covariance_ok = false;
-  double rms_residual_N = 0.0;       //!< sqrt(mean((F_model - F)^2)) at the fit [N]
+  double rms_residual_N = 0.0;          //!< sqrt(mean((F_model - F)^2)) at the fit [N]
   double initial_rms_residual_N = 0.0;  //!< the same at the winning start [N]
-  double max_abs_residual_N = 0.0;   //!< [N]
-  std::string termination;           //!< Ceres' termination type, e.g. "CONVERGENCE"
-  std::string message;               //!< Ceres' message of the winning start
-  int iterations = 0;                //!< iterations of the winning start
-  int total_iterations = 0;          //!< over all starts
+  double max_abs_residual_N = 0.0;      //!< [N]
+  std::string termination;              //!< Ceres' termination type, e.g. "CONVERGENCE"
+  std::string message;                  //!< Ceres' message of the winning start
+  int iterations = 0;                   //!< iterations of the winning start
+  int total_iterations = 0;             //!< over all starts
   int num_starts = 0;
   int best_start = -1;
   int num_samples = 0;
   double total_time_s = 0.0;  //!< wall time of Solve() [s]
   bool has_unloading = false;
   bool has_hold = false;
-  bool success = false;            //!< a start converged (or hit the iteration limit) usably
+  bool success = false;               //!< a start converged (or hit the iteration limit) usably
   std::vector<std::string> warnings;  //!< identifiability and bound warnings
   std::vector<double> fitted_force;   //!< model force at every sample at the fit [N]
 

@@ -25,8 +25,8 @@ struct LoadingTrajectoryOptions {
   /// With unload_depth <= 0: unload by this fraction of the elastic deflection that the given
   /// soil would show at the peak (force drops to about 1 - fraction of the peak).
   double unload_fraction = 0.7;
-  double hold = 2.0;        //!< each hold [s]
-  double rate = 1000.0;     //!< samples per second [Hz]
+  double hold = 2.0;     //!< each hold [s]
+  double rate = 1000.0;  //!< samples per second [Hz]
 
   /// Ceres style: true when valid, else writes the first violation into `*error`.
   bool IsValid(std::string* error) const;
