@@ -37,7 +37,8 @@ void run(const CompareOptions& o) {
     }
   }
   std::vector<std::pair<io::RunResult, io::RunResult>> pairs;
-  for (std::size_t i = 0; i < jobs.size(); i += 2) pairs.emplace_back(jobs[i].get(), jobs[i + 1].get());
+  for (std::size_t i = 0; i < jobs.size(); i += 2)
+    pairs.emplace_back(jobs[i].get(), jobs[i + 1].get());
 
   // All results exist: format, then write.
   namespace fs = std::filesystem;

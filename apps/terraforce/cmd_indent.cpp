@@ -24,7 +24,10 @@ struct IndentOptions {
   bool noise = false;
 };
 
-model::PrescribedMotion read_motion(const std::string& path) {
+// z in the file is the lowest point's coordinate (down positive); the model takes the depth
+// below the undisturbed surface, D = z - z_g0 (MODEL.md 1), as `fit` does.
+model::PrescribedMotion read_motion(const std::string& path, double z_g0,
+                                    std::vector<double>& z_file) {
   const io::CsvTable table = io::read_csv(path);
   const int ct = table.require_column("t");
   const int cz = table.require_column("z");
@@ -34,7 +37,8 @@ model::PrescribedMotion read_motion(const std::string& path) {
   model::PrescribedMotion m;
   for (const auto& row : table.rows) {
     m.t.push_back(row[static_cast<std::size_t>(ct)]);
-    m.z.push_back(row[static_cast<std::size_t>(cz)]);
+    z_file.push_back(row[static_cast<std::size_t>(cz)]);
+    m.z.push_back(z_file.back() - z_g0);
     if (co >= 0) m.omega.push_back(row[static_cast<std::size_t>(co)]);
     if (cv >= 0) m.v.push_back(row[static_cast<std::size_t>(cv)]);
   }
@@ -43,7 +47,8 @@ model::PrescribedMotion read_motion(const std::string& path) {
 
 void run(const IndentOptions& o) {
   const io::Scenario sc = io::load_scenario(o.scenario, o.sets);
-  const model::PrescribedMotion motion = read_motion(o.trajectory);
+  std::vector<double> z_file;  // written back as read
+  const model::PrescribedMotion motion = read_motion(o.trajectory, sc.plant.soil.z_g0, z_file);
   const model::WheelSoil plant(sc.plant);
   sim::ForceSensor sensor(sc.sensor);
 
@@ -52,12 +57,12 @@ void run(const IndentOptions& o) {
       plant, motion, sc.experiment.dt,
       [&](std::size_t i, const model::WheelSoilOutput& out, const model::SoilState& s) {
         const double force = o.noise ? sensor.measure(out.force) : out.force;
-        csv += fmt::format("{},{},{},{},{},{},{}\n", motion.t[i], motion.z[i], force, out.sigma,
-                           s.p, s.q, s.e);
+        csv += fmt::format("{},{},{},{},{},{},{}\n", motion.t[i], z_file[i], force, out.sigma, s.p,
+                           s.q, s.e);
       });
   if (status != model::PlantStatus::kOk)
-    throw NumericalError(fmt::format("{}: the model produced a non-finite force; nothing written",
-                                     o.trajectory));
+    throw NumericalError(
+        fmt::format("{}: the model produced a non-finite force; nothing written", o.trajectory));
   if (o.out.empty()) {
     std::fwrite(csv.data(), 1, csv.size(), stdout);
   } else {

@@ -29,12 +29,13 @@ void run(const RunOptions& o) {
       o.out.empty() ? fmt::format("results/{}-{}", sc.name, r.controller) : o.out;
   io::write_run(r, sc, dir);
   const auto& m = r.metrics;
-  fmt::print("{} ({}): setting settle {} s, overshoot {:.1f} N; drive RMS {:.2f} N, max {:.2f} N; "
-             "max F {:.1f} N{}\n",
-             sc.name, r.controller,
-             m.setting.settling_time_s ? fmt::format("{:.2f}", *m.setting.settling_time_s) : "-",
-             m.setting.overshoot_N.value_or(0.0), m.drive.rms_error_N, m.drive.max_abs_error_N,
-             m.overall.max_force_N, m.aborted ? " (ABORTED)" : "");
+  fmt::print(
+      "{} ({}): setting settle {} s, overshoot {:.1f} N; drive RMS {:.2f} N, max {:.2f} N; "
+      "max F {:.1f} N{}\n",
+      sc.name, r.controller,
+      m.setting.settling_time_s ? fmt::format("{:.2f}", *m.setting.settling_time_s) : "-",
+      m.setting.overshoot_N.value_or(0.0), m.drive.rms_error_N, m.drive.max_abs_error_N,
+      m.overall.max_force_N, m.aborted ? " (ABORTED)" : "");
   fmt::print("wrote {0}/timeseries.csv, {0}/metrics.json, {0}/scenario.yaml\n", dir);
   if (!o.no_plot &&
       run_plot({"run", dir + "/timeseries.csv", dir + "/metrics.json", dir + "/force"}))

@@ -3,7 +3,6 @@
 //! touches no other file.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <vector>
 
@@ -25,9 +24,10 @@ struct CommandRegistrar {
 
 /// Adds the `--set KEY=VALUE` option (repeatable) shared by scenario-based commands.
 inline CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
-  return cmd.add_option("--set", sets,
-                        "Override a scenario key by its dotted path, e.g. --set soil.c1=3e7 "
-                        "(repeatable)")
+  return cmd
+      .add_option("--set", sets,
+                  "Override a scenario key by its dotted path, e.g. --set soil.c1=3e7 "
+                  "(repeatable)")
       ->type_name("KEY=VALUE");
 }
 

@@ -21,10 +21,10 @@ RunResult run_benchmark(const Scenario& scenario) {
   std::vector<sim::TimeseriesRow> rows(static_cast<std::size_t>(ex.cycles()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (ex.step(rows[i]) != sim::ExperimentStatus::kOk)
-      throw NumericalError(fmt::format(
-          "{} ({}): simulation blew up (non-finite state) at t = {} s; nothing written",
-          scenario.name, controller_name(scenario.controller.type),
-          static_cast<double>(i) * scenario.robot.cycle));
+      throw NumericalError(
+          fmt::format("{} ({}): simulation blew up (non-finite state) at t = {} s; nothing written",
+                      scenario.name, controller_name(scenario.controller.type),
+                      static_cast<double>(i) * scenario.robot.cycle));
   }
   RunResult r;
   r.scenario = scenario.name;
@@ -58,12 +58,12 @@ std::string comparison_table(const std::vector<std::pair<RunResult, RunResult>>&
   for (const auto& [ac, aac] : pairs) {
     for (const RunResult* r : {&ac, &aac}) {
       const auto& m = r->metrics;
-      out += fmt::format("{:<22} {:<4} {:>10} {:>10} {:>10.2f} {:>9.2f} {:>9.1f}% {:>9.1f} {:>9}{}\n",
-                         r->scenario, r->controller, fmt_opt(m.setting.settling_time_s, 1, "{:.2f}"),
-                         fmt_opt(m.setting.overshoot_N, 1, "{:.1f}"), m.drive.rms_error_N,
-                         m.drive.max_abs_error_N, 100.0 * m.drive.within_5pct_fraction,
-                         m.overall.max_force_N, fmt_opt(m.overall.final_sinkage_m, 1000, "{:.1f}"),
-                         m.aborted ? "  ABORTED" : "");
+      out += fmt::format(
+          "{:<22} {:<4} {:>10} {:>10} {:>10.2f} {:>9.2f} {:>9.1f}% {:>9.1f} {:>9}{}\n", r->scenario,
+          r->controller, fmt_opt(m.setting.settling_time_s, 1, "{:.2f}"),
+          fmt_opt(m.setting.overshoot_N, 1, "{:.1f}"), m.drive.rms_error_N, m.drive.max_abs_error_N,
+          100.0 * m.drive.within_5pct_fraction, m.overall.max_force_N,
+          fmt_opt(m.overall.final_sinkage_m, 1000, "{:.1f}"), m.aborted ? "  ABORTED" : "");
     }
     sum_ac += ac.metrics.drive.rms_error_N;
     sum_aac += aac.metrics.drive.rms_error_N;

@@ -35,7 +35,8 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
 namespace {
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -63,8 +64,8 @@ int CsvTable::require_column(std::string_view name) const {
   if (c < 0) {
     std::string have;
     for (const auto& h : header) have += (have.empty() ? "" : ",") + h;
-    throw ConfigError(fmt::format("{}:1: missing column '{}' (header is '{}')", path.string(),
-                                  name, have));
+    throw ConfigError(
+        fmt::format("{}:1: missing column '{}' (header is '{}')", path.string(), name, have));
   }
   return c;
 }
@@ -82,7 +83,8 @@ CsvTable read_csv(const fs::path& path) {
     if (l.empty() || l.front() == '#') continue;
     if (t.header.empty()) {
       for (auto c : split(l)) {
-        if (c.empty()) throw ConfigError(fmt::format("{}:{}: empty column name", path.string(), lineno));
+        if (c.empty())
+          throw ConfigError(fmt::format("{}:{}: empty column name", path.string(), lineno));
         t.header.emplace_back(c);
       }
       continue;
@@ -108,7 +110,8 @@ CsvTable read_csv(const fs::path& path) {
     t.rows.push_back(std::move(row));
     t.lines.push_back(lineno);
   }
-  if (t.header.empty()) throw ConfigError(fmt::format("{}: empty file, expected a header", path.string()));
+  if (t.header.empty())
+    throw ConfigError(fmt::format("{}: empty file, expected a header", path.string()));
   if (t.rows.empty()) throw ConfigError(fmt::format("{}: no data rows", path.string()));
   return t;
 }

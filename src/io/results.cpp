@@ -28,9 +28,9 @@ std::string timeseries_csv(const std::vector<sim::TimeseriesRow>& rows) {
   out += '\n';
   out.reserve(rows.size() * 240);
   for (const auto& r : rows) {
-    const double v[] = {r.z_tcp, r.z_w, r.F,     r.F_mea, r.f_des, r.error, r.x_f,
-                        r.A_gain, r.k_NFE, r.k_WMC, r.k_NST, r.c_est, r.omega, r.v,
-                        r.p,     r.q,   r.e};
+    const double v[] = {r.z_tcp, r.z_w,    r.F,     r.F_mea, r.f_des, r.error,
+                        r.x_f,   r.A_gain, r.k_NFE, r.k_WMC, r.k_NST, r.c_est,
+                        r.omega, r.v,      r.p,     r.q,     r.e};
     for (double x : v)
       if (!std::isfinite(x))
         throw NumericalError(fmt::format("non-finite value in the time series at t = {} s", r.t));
@@ -64,8 +64,8 @@ nlohmann::json metrics_json(const sim::ExperimentMetrics& m, const std::string& 
   nlohmann::json j;
   j["controller"] = controller;
   j["scenario"] = scenario;
-  j["phases"] = {{"setting", to_json(m.setting)}, {"drive", to_json(m.drive)},
-                 {"stop", to_json(m.stop)}};
+  j["phases"] = {
+      {"setting", to_json(m.setting)}, {"drive", to_json(m.drive)}, {"stop", to_json(m.stop)}};
   j["overall"] = to_json(m.overall);
   j["aborted"] = m.aborted;
   return j;

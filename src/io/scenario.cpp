@@ -18,7 +18,7 @@ namespace {
 // One scenario key: how to set it from a YAML scalar and how to print it.
 struct Binding {
   std::string key;
-  std::string type;  // for error messages: "a number", "an integer", ...
+  std::string type;                            // for error messages: "a number", "an integer", ...
   std::function<bool(const YAML::Node&)> set;  // false: wrong type
   std::function<std::string()> get;
 };
@@ -279,8 +279,8 @@ class Loader {
         origins_[key] = at;
       } else if (is_section(key)) {
         if (!value.IsMap())
-          throw ConfigError(key, fmt::format("{}: {} is a section (keys:{})", at, key,
-                                             section_keys(key)));
+          throw ConfigError(
+              key, fmt::format("{}: {} is a section (keys:{})", at, key, section_keys(key)));
         walk(value, key);
       } else {
         throw ConfigError(key, fmt::format("{}: unknown key '{}' (known here:{})", at, key,
@@ -311,7 +311,8 @@ void validate(const Scenario& s) {
   if (auto v = sim::check(s)) throw ConfigError(v->key, v->message);
 }
 
-Scenario load_scenario(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::filesystem::path& path,
+                       const std::vector<std::string>& overrides) {
   Scenario s;
   s.name = path.stem().string();
   Loader loader(s);

@@ -45,9 +45,9 @@ Experiment::Experiment(const ExperimentConfig& config)
       sensor_(config.sensor),
       controller_(config.controller),
       substeps_(static_cast<int>(std::lround(config.robot.cycle / config.experiment.dt))),
-      cycles_total_(static_cast<long>(std::floor(config.experiment.duration() / config.robot.cycle +
-                                                 1e-9)) +
-                    1),
+      cycles_total_(
+          static_cast<long>(std::floor(config.experiment.duration() / config.robot.cycle + 1e-9)) +
+          1),
       z_tcp0_(robot_.state().z) {
   z_w_ = z_tcp0_ + model::effective_radius(config_.plant.wheel, phi_);
 }
@@ -81,8 +81,8 @@ ExperimentStatus Experiment::step(TimeseriesRow& row) noexcept {
 
   // Sensor and controller at the RSI cycle.
   const double f_mea = sensor_.measure(out_.force);
-  const control::ControlInput in{t,     f_mea,       x.f_des, robot_.state().z,
-                                 omega, x.omega_set, phase == Phase::kSetting};
+  const control::ControlInput in{
+      t, f_mea, x.f_des, robot_.state().z, omega, x.omega_set, phase == Phase::kSetting};
   if (controller_.step(in, control_) == control::ControlStatus::kInvalidInput)
     return ExperimentStatus::kNonFinite;
   robot_.command(z_tcp0_ + control_.x_f);
@@ -130,9 +130,9 @@ std::vector<TimeseriesRow> run_experiment(const ExperimentConfig& config) {
   std::vector<TimeseriesRow> rows(static_cast<std::size_t>(ex.cycles()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (ex.step(rows[i]) != ExperimentStatus::kOk)
-      throw NumericalError(fmt::format(
-          "simulation blew up (non-finite state) at t = {} s; no results written",
-          static_cast<double>(i) * config.robot.cycle));
+      throw NumericalError(
+          fmt::format("simulation blew up (non-finite state) at t = {} s; no results written",
+                      static_cast<double>(i) * config.robot.cycle));
   }
   return rows;
 }

@@ -55,9 +55,9 @@ TEST_P(CliIndentBadInput, NamedErrorNonZeroExitNoOutputFile) {
   const fs::path dir = temp_dir(std::string("indent_bad_") + c.name);
   write_text(dir / "s.yaml", c.scenario);
   write_text(dir / "traj.csv", c.trajectory);
-  const auto r = run_cli("indent " + (dir / "s.yaml").string() + " --trajectory " +
-                         (dir / "traj.csv").string() + " --out " + (dir / "out.csv").string() +
-                         " " + c.sets);
+  const auto r =
+      run_cli("indent " + (dir / "s.yaml").string() + " --trajectory " +
+              (dir / "traj.csv").string() + " --out " + (dir / "out.csv").string() + " " + c.sets);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out.csv"));
@@ -72,10 +72,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"key", "soil:\n  cone: 1\n", "t,z\n0,0\n", "", "s.yaml:2: unknown key 'soil.cone'"},
         BadCase{"set", "", "t,z\n0,0\n", "--set wheel.radius=0", "wheel.radius = 0: must be > 0"},
         BadCase{"column", "", "t,depth\n0,0\n", "", "traj.csv:1: missing column 'z'"},
-        BadCase{"number", "", "t,z\n0,0\n1,abc\n", "", "traj.csv:3: column 'z': 'abc' is not a number"},
+        BadCase{"number", "", "t,z\n0,0\n1,abc\n", "",
+                "traj.csv:3: column 'z': 'abc' is not a number"},
         BadCase{"nan", "", "t,z\n0,0\n1,nan\n", "", "traj.csv:3: column 'z': 'nan' is not finite"},
         BadCase{"ragged", "", "t,z\n0,0\n1\n", "", "traj.csv:3: 1 cells, header has 2 columns"},
-        BadCase{"order", "", "t,z\n0,0\n1,0.01\n1,0.02\n", "", "traj.csv:4: column 't' must increase"},
+        BadCase{"order", "", "t,z\n0,0\n1,0.01\n1,0.02\n", "",
+                "traj.csv:4: column 't' must increase"},
         BadCase{"empty", "", "t,z\n", "", "traj.csv: no data rows"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

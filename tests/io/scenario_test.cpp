@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 class ScenarioFile : public ::testing::Test {
  protected:
   fs::path write(const std::string& text) {
-    const fs::path p = fs::path(::testing::TempDir()) /
-                       (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                        ".yaml");
+    const fs::path p =
+        fs::path(::testing::TempDir()) /
+        (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml");
     std::ofstream(p) << text;
     return p;
   }
@@ -86,15 +86,17 @@ experiment: {f_des: 100, h0: 0.01, t_set: 5, t_ramp: 1, t_drive: 10, t_hold: 2, 
 }
 
 TEST_F(ScenarioFile, OverridesApplyByDottedPathAfterTheFile) {
-  const Scenario s = load_scenario(write("soil:\n  c1: 1e7\n"),
-                                   {"soil.c1=3e7", "wheel.grousers.count=8", "controller.type=aac"});
+  const Scenario s =
+      load_scenario(write("soil:\n  c1: 1e7\n"),
+                    {"soil.c1=3e7", "wheel.grousers.count=8", "controller.type=aac"});
   EXPECT_EQ(s.plant.soil.c1, 3e7);
   EXPECT_EQ(s.plant.wheel.grouser_count, 8);
   EXPECT_EQ(s.controller.type, control::ControllerType::kAac);
 }
 
 TEST_F(ScenarioFile, InvalidValueNamesFileLineAndKey) {
-  EXPECT_EQ(error_of("wheel:\n  radius: 0.1\nsoil:\n  c1: -5\n"), "FILE:4: soil.c1 = -5: must be > 0");
+  EXPECT_EQ(error_of("wheel:\n  radius: 0.1\nsoil:\n  c1: -5\n"),
+            "FILE:4: soil.c1 = -5: must be > 0");
   EXPECT_EQ(error_of("soil:\n  d: 0\n"), "FILE:2: soil.d = 0: must be > 0");
   EXPECT_EQ(error_of("robot:\n  delay_cycles: 100\n"),
             "FILE:2: robot.delay_cycles = 100: must be an integer in [0, 64]");
@@ -112,11 +114,13 @@ TEST_F(ScenarioFile, WrongTypesAreErrors) {
             "FILE:2: motion.travel_refresh must be true or false");
   EXPECT_EQ(error_of("wheel:\n  grousers:\n    count: 2.5\n"),
             "FILE:3: wheel.grousers.count must be an integer");
-  EXPECT_EQ(error_of("controller:\n  type: pid\n"), "FILE:2: controller.type must be one of ac aac");
+  EXPECT_EQ(error_of("controller:\n  type: pid\n"),
+            "FILE:2: controller.type must be one of ac aac");
   EXPECT_EQ(error_of("soil: 5\n"),
             "FILE:1: soil is a section (keys: c1, c20, c2p, d, sigma_damp, z_g0)");
   EXPECT_EQ(error_of("soil:\n  c1: [1, 2]\n"), "FILE:2: soil.c1 must be a number");
-  EXPECT_EQ(error_of("sensor:\n  seed: -1\n"), "FILE:2: sensor.seed must be a non-negative integer");
+  EXPECT_EQ(error_of("sensor:\n  seed: -1\n"),
+            "FILE:2: sensor.seed must be a non-negative integer");
   EXPECT_NE(error_of("soil: {c1: 1\n").find("YAML syntax error"), std::string::npos);
 }
 
@@ -139,8 +143,8 @@ TEST_F(ScenarioFile, MissingFileIsAnError) {
 }
 
 TEST(ScenarioYaml, RoundTripsThroughToYaml) {
-  Scenario s = default_scenario({"soil.c1=3.5e7", "controller.type=aac", "wheel.grousers.count=10",
-                                 "sensor.seed=7"});
+  Scenario s = default_scenario(
+      {"soil.c1=3.5e7", "controller.type=aac", "wheel.grousers.count=10", "sensor.seed=7"});
   const fs::path p = fs::path(::testing::TempDir()) / "roundtrip.yaml";
   std::ofstream(p) << to_yaml(s);
   const Scenario r = load_scenario(p);
@@ -151,7 +155,8 @@ TEST(ScenarioYaml, RoundTripsThroughToYaml) {
 }
 
 TEST(ShippedScenarios, AllLoad) {
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(TERRAFORCE_SOURCE_DIR) / "scenarios")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(TERRAFORCE_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW((void)load_scenario(entry.path())) << entry.path();
   }

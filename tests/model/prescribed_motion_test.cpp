@@ -50,8 +50,9 @@ WheelSoilParams soil_with_fast_creep() {
 
 std::vector<double> forces(const WheelSoil& plant, const PrescribedMotion& m, double dt) {
   std::vector<double> f;
-  const auto status = run_prescribed(plant, m, dt, [&](std::size_t, const WheelSoilOutput& out,
-                                                       const SoilState&) { f.push_back(out.force); });
+  const auto status = run_prescribed(
+      plant, m, dt,
+      [&](std::size_t, const WheelSoilOutput& out, const SoilState&) { f.push_back(out.force); });
   EXPECT_EQ(status, PlantStatus::kOk);
   return f;
 }
@@ -84,8 +85,8 @@ TEST(PrescribedMotion, HalvingThePlantStepChangesResultsBelowTolerance) {
     d12 = std::max(d12, std::abs(f1[i] - f2[i]));
     d24 = std::max(d24, std::abs(f2[i] - f4[i]));
   }
-  std::printf("peak %.3f N, max |F(2ms)-F(1ms)| = %.3g N, max |F(1ms)-F(0.5ms)| = %.3g N\n",
-              peak, d12, d24);
+  std::printf("peak %.3f N, max |F(2ms)-F(1ms)| = %.3g N, max |F(1ms)-F(0.5ms)| = %.3g N\n", peak,
+              d12, d24);
   EXPECT_LT(d24, 1e-3 * peak) << "peak " << peak;
   EXPECT_GT(d12 / d24, 1.6);  // first-order convergence
   EXPECT_LT(d12 / d24, 2.5);

@@ -119,9 +119,9 @@ TEST(WheelSoil, InvalidParametersThrowNamedError) {
 }
 
 TEST(WheelSoil, StepAllocatesNothing) {
-  static_assert(noexcept(std::declval<const WheelSoil&>().step(
-      std::declval<WheelSoil::State&>(), WheelSoilInput{}, 1e-3,
-      std::declval<WheelSoilOutput&>())));
+  static_assert(noexcept(std::declval<const WheelSoil&>().step(std::declval<WheelSoil::State&>(),
+                                                               WheelSoilInput{}, 1e-3,
+                                                               std::declval<WheelSoilOutput&>())));
   WheelSoilParams p = plant_params();
   p.motion.travel_refresh = true;
   p.motion.slip_sinkage_k = 0.05;

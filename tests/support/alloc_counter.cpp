@@ -28,7 +28,9 @@ std::size_t allocation_count() noexcept { return g_allocations; }
 void* operator new(std::size_t size) { return counted_alloc(size); }
 void* operator new[](std::size_t size) { return counted_alloc(size); }
 void* operator new(std::size_t size, std::align_val_t a) { return counted_alloc_aligned(size, a); }
-void* operator new[](std::size_t size, std::align_val_t a) { return counted_alloc_aligned(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) {
+  return counted_alloc_aligned(size, a);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }

@@ -22,11 +22,12 @@ class Validator {
   /// @param prefix prepended to every key with a dot (e.g. "soil"), may be empty.
   explicit Validator(std::string_view prefix = {});
 
-  Validator& positive(std::string_view key, double value);       //!< value > 0, finite
-  Validator& non_negative(std::string_view key, double value);   //!< value >= 0, finite
-  Validator& finite(std::string_view key, double value);         //!< finite
+  Validator& positive(std::string_view key, double value);      //!< value > 0, finite
+  Validator& non_negative(std::string_view key, double value);  //!< value >= 0, finite
+  Validator& finite(std::string_view key, double value);        //!< finite
   Validator& in_range(std::string_view key, double value, double lo, double hi);  //!< lo<=v<=hi
-  Validator& in_open_closed(std::string_view key, double value, double lo, double hi);  //!< lo<v<=hi
+  Validator& in_open_closed(std::string_view key, double value, double lo,
+                            double hi);  //!< lo<v<=hi
   Validator& less(std::string_view key_a, double a, std::string_view key_b, double b);  //!< a < b
   Validator& integer_range(std::string_view key, long value, long lo, long hi);
   /// Generic check: `ok` or fail with `key = value: constraint`.

@@ -19,12 +19,12 @@ namespace terraforce::model {
 /// scenarios/ for the argued loose/compacted/hard sets.
 template <typename T>
 struct BasicSoilParams {
-  T c1 = T(1.0e8);         //!< elastic stiffness [Pa/m] (unloading slope)
-  T c20 = T(2.0e6);        //!< plastic stiffness at the surface [Pa/m]
-  T c2p = T(1.5e7);        //!< plastic stiffness growth with depth (depth hardening) [Pa/m^2]
-  T d = T(2.0e9);          //!< creep damping coefficient [Pa s/m] (d/c1 = 20 s)
-  T sigma_damp = T(0.0);   //!< creep threshold stress [Pa]
-  double z_g0 = 0.0;       //!< undisturbed soil surface height [m], z down positive
+  T c1 = T(1.0e8);        //!< elastic stiffness [Pa/m] (unloading slope)
+  T c20 = T(2.0e6);       //!< plastic stiffness at the surface [Pa/m]
+  T c2p = T(1.5e7);       //!< plastic stiffness growth with depth (depth hardening) [Pa/m^2]
+  T d = T(2.0e9);         //!< creep damping coefficient [Pa s/m] (d/c1 = 20 s)
+  T sigma_damp = T(0.0);  //!< creep threshold stress [Pa]
+  double z_g0 = 0.0;      //!< undisturbed soil surface height [m], z down positive
 };
 using SoilParams = BasicSoilParams<double>;
 

@@ -41,7 +41,7 @@ struct BasicWheelSoilOutput {
 };
 
 /// Result code of a plant step (never an exception in the loop).
-enum class [[nodiscard]] PlantStatus { kOk, kNonFinite };
+enum class [[nodiscard]] PlantStatus{kOk, kNonFinite};
 
 template <typename T>
 struct BasicWheelSoilParams {

@@ -34,15 +34,15 @@ enum class Phase : std::uint8_t { kSetting = 0, kDrive = 1, kStop = 2 };
 
 /// One RSI cycle of the experiment: the columns of timeseries.csv (INTERFACE.md).
 struct TimeseriesRow {
-  double t;        //!< [s]
+  double t;  //!< [s]
   Phase phase;
-  double z_tcp;    //!< robot TCP (wheel centre) [m], down positive
-  double z_w;      //!< wheel's lowest point [m]
-  double F;        //!< true soil force [N]
-  double F_mea;    //!< measured force [N]
-  double f_des;    //!< setpoint [N]
-  double error;    //!< f_des - F [N] (true force)
-  double x_f;      //!< controller's position correction [m]
+  double z_tcp;  //!< robot TCP (wheel centre) [m], down positive
+  double z_w;    //!< wheel's lowest point [m]
+  double F;      //!< true soil force [N]
+  double F_mea;  //!< measured force [N]
+  double f_des;  //!< setpoint [N]
+  double error;  //!< f_des - F [N] (true force)
+  double x_f;    //!< controller's position correction [m]
   double A_gain, k_NFE, k_WMC, k_NST, c_est;
   double omega;    //!< wheel angular speed [rad/s]
   double v;        //!< travel speed [m/s]
@@ -51,7 +51,7 @@ struct TimeseriesRow {
 };
 
 /// Result of one RSI cycle of the simulation.
-enum class [[nodiscard]] ExperimentStatus { kOk, kFinished, kNonFinite };
+enum class [[nodiscard]] ExperimentStatus{kOk, kFinished, kNonFinite};
 
 /// The closed-loop testbench. `step()` advances one RSI cycle; noexcept, no allocation.
 class Experiment {

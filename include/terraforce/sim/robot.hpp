@@ -12,11 +12,11 @@
 namespace terraforce::sim {
 
 struct RobotParams {
-  double cycle = 0.004;   //!< RSI cycle T_s [s] (KUKA RSI: 4 or 12 ms)
-  int delay_cycles = 3;   //!< pure delay n_d [cycles]
-  double f_n = 8.0;       //!< natural frequency of the position loop [Hz]
-  double zeta = 0.8;      //!< damping ratio [-]
-  double v_max = 0.25;    //!< vertical velocity limit [m/s]
+  double cycle = 0.004;  //!< RSI cycle T_s [s] (KUKA RSI: 4 or 12 ms)
+  int delay_cycles = 3;  //!< pure delay n_d [cycles]
+  double f_n = 8.0;      //!< natural frequency of the position loop [Hz]
+  double zeta = 0.8;     //!< damping ratio [-]
+  double v_max = 0.25;   //!< vertical velocity limit [m/s]
 };
 
 [[nodiscard]] std::optional<Violation> check(const RobotParams& params,

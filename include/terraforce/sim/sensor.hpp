@@ -13,9 +13,9 @@
 namespace terraforce::sim {
 
 struct SensorParams {
-  double noise_std = 1.5;   //!< sigma_n [N]
-  double bias = 0.0;        //!< constant offset [N]
-  std::uint64_t seed = 1;   //!< noise seed: same seed, same run, bit for bit
+  double noise_std = 1.5;  //!< sigma_n [N]
+  double bias = 0.0;       //!< constant offset [N]
+  std::uint64_t seed = 1;  //!< noise seed: same seed, same run, bit for bit
 };
 // The scenario key sensor.lowpass_hz sets control::ControllerParams::lowpass_hz: the filter
 // runs in the controller, which on a real testbench receives the raw sensor signal.
