@@ -5,8 +5,9 @@ tuning is not fitted to the suite's exact parameters. Uses the built CLI:
 
   tools/tune_aac.py build/terraforce [N_CANDIDATES] [SEED]
 
-Prints the best candidate as --set arguments. AC is not tuned here: its gain is the largest
-that stays well damped on the stiffest soil (see README, Tuning).
+Prints the best candidate as --set arguments. AC is not tuned here: its gain (controller.A0,
+shared by AC and AAC as A0_gain) is the largest that stays well damped on the stiffest soil
+(see README, Tuning); AAC's schedule scales it.
 """
 import json
 import math
@@ -39,6 +40,9 @@ def training_set():
     for name, s in soils.items():
         for f_des, slip in ((150.0, 0.2), (250.0, 0.4), (80.0, 0.1)):
             cases.append((f"{name}_{int(f_des)}", s, f_des, slip))
+    # digging in at high slip
+    cases.append(("very_loose_dig", soils["very_loose"], 120.0, 0.85))
+    cases.append(("loose_mid_dig", soils["loose_mid"], 200.0, 0.95))
     return cases
 
 
@@ -87,12 +91,11 @@ def score(results):
 
 
 SPACE = {  # name: (low, high, log scale)
-    "controller.A0": (1e-5, 6e-5, True),
     "controller.aac.g0": (0.01, 0.1, False),
     "controller.aac.g1": (0.15, 0.8, False),
-    "controller.aac.v0": (0.2, 1.0, False),
-    "controller.aac.v1": (1.0, 4.0, False),
-    "controller.aac.vm": (0.0, 1.5, False),
+    "controller.aac.v0": (0.2, 3.0, True),
+    "controller.aac.v1": (1.0, 10.0, True),
+    "controller.aac.vm": (0.0, 3.0, False),
     "controller.aac.gs": (0.05, 0.6, True),
     "controller.aac.vs": (1.5, 12.0, True),
     "controller.aac.gh": (1.5, 20.0, True),

@@ -19,10 +19,12 @@ std::optional<Violation> check(const WheelParams& p, std::string_view prefix) {
 
 double nearest_grouser_angle(int grouser_count, double phi) noexcept {
   if (grouser_count <= 0) return 0.0;
+  // Position between two grousers as a fraction of the pitch (floor, not fmod: this runs in
+  // every plant step).
   const double pitch = 2.0 * std::numbers::pi / grouser_count;
-  double phase = std::fmod(phi, pitch);
-  if (phase < 0.0) phase += pitch;
-  return std::min(phase, pitch - phase);
+  const double x = phi / pitch;
+  const double frac = x - std::floor(x);
+  return pitch * std::min(frac, 1.0 - frac);
 }
 
 double effective_radius(const WheelParams& wheel, double phi) noexcept {

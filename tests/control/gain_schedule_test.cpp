@@ -62,8 +62,24 @@ TEST(WmcGain, ProportionalBelowOneSaturatedAbove) {
   EXPECT_NEAR(wmc_gain(1.0 - kEps, p), wmc_gain(1.0 + kEps, p), 1e-8);
 }
 
+// Pinned characteristic-line parameters (independent of the project's tuned defaults).
+AacParams pinned() {
+  AacParams p;
+  p.g0 = 0.05;
+  p.g1 = 0.5;
+  p.v0 = 0.5;
+  p.v1 = 3.0;
+  p.vm = 1.0;
+  p.gs = 0.1;
+  p.vs = 5.0;
+  p.gh = 5.0;
+  p.vh = 0.2;
+  p.c0 = 1e5;
+  return p;
+}
+
 TEST(NstGain, FourRegionsAndTheirValues) {
-  const AacParams p;  // gs 0.1, vs 5, gh 5, vh 0.2
+  const AacParams p = pinned();  // gs 0.1, vs 5, gh 5, vh 0.2
   // A: soft saturation.
   EXPECT_EQ(nst_gain(0.0, p), p.vs);
   EXPECT_EQ(nst_gain(0.05, p), p.vs);
@@ -93,7 +109,7 @@ TEST(NstGain, ContinuousAtEveryBreakpoint) {
 }
 
 TEST(AacGain, CombinesFactorsAsEq25) {
-  const AacParams p;
+  const AacParams p = pinned();
   // |e| / f_des = 0.5 -> v1 = 3; omega ratio 0.5 -> 0.5; c_est = 3 c0 -> 0.6.
   const GainFactors g = aac_gain(-100.0, 200.0, 1.0, 2.0, 3.0 * p.c0, p);
   EXPECT_EQ(g.k_nfe, 3.0);

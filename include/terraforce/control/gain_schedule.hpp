@@ -25,16 +25,16 @@ struct AacParams {
   // NFE (eqs. 18-19): thresholds on f_NFE = |e| / f_des [-] and the gains there [-].
   double g0 = 0.05;  //!< acceptable threshold: k_NFE = v0 for f_NFE <= g0
   double g1 = 0.5;   //!< unacceptable threshold: k_NFE = v1 for f_NFE >= g1
-  double v0 = 0.5;   //!< lower limit of k_NFE [-]
-  double v1 = 3.0;   //!< upper limit of k_NFE [-]
+  double v0 = 2.5;   //!< lower limit of k_NFE [-]
+  double v1 = 3.5;   //!< upper limit of k_NFE [-]
   // WMC (eqs. 20-21).
   double vm = 1.0;  //!< WMC gain: k_WMC = vm * min(|omega_cur / omega_set|, 1) [-]
   // NST (eqs. 22-23): thresholds on c_NST = c_est / c0 [-] and the saturation values [-].
-  double gs = 0.1;       //!< soft soil threshold, in (0, 1)
-  double vs = 5.0;       //!< k_NST for c_NST <= gs (soft soil: raise the gain)
-  double gh = 5.0;       //!< hard soil threshold, > 1
-  double vh = 0.2;       //!< k_NST for c_NST >= gh (hard soil: lower the gain)
-  double c0 = 1.0e5;     //!< default (nominal) stiffness [N/m]; c_est before any estimate
+  double gs = 0.32;      //!< soft soil threshold, in (0, 1)
+  double vs = 5.7;       //!< k_NST for c_NST <= gs (soft soil: raise the gain)
+  double gh = 8.0;       //!< hard soil threshold, > 1
+  double vh = 0.285;     //!< k_NST for c_NST >= gh (hard soil: lower the gain)
+  double c0 = 1.2e4;     //!< default (nominal) stiffness [N/m]; c_est before any estimate
   double lambda = 0.99;  //!< RLS forgetting factor, (0, 1]; memory ~ 1/(1 - lambda) updates
   StiffnessEstimator estimator = StiffnessEstimator::kSecant;
 };
