@@ -3,7 +3,8 @@
 the benchmark suite (interpolations and extrapolations of loose..hard, other loads), so the
 tuning is not fitted to the suite's exact parameters. Uses the built CLI:
 
-  tools/tune_aac.py build/terraforce [N_CANDIDATES] [SEED]
+  tools/tune_aac.py build/terraforce [N_CANDIDATES] [SEED] [KEY=VALUE ...]
+  tools/tune_aac.py build/terraforce 0        # evaluate the defaults on the training soils
 
 Prints the best candidate as --set arguments. AC is not tuned here: its gain (controller.A0,
 shared by AC and AAC as A0_gain) is the largest that stays well damped on the stiffest soil
@@ -120,6 +121,17 @@ def main():
     extra = sys.argv[4:]
     tmp = tempfile.mkdtemp(prefix="tune_aac_")
     files = [write_case(tmp, *c) for c in training_set()]
+    if n == 0:
+        res = evaluate(cli, files, extra, os.path.join(tmp, "out"))
+        print(f"score of the defaults{' with ' + ' '.join(extra) if extra else ''}: "
+              f"{1e9 if res is None else score(res):.1f}")
+        for sc in res or []:
+            ac, aac = sc["ac"], sc["aac"]
+            print(f"  {sc['scenario']:<20} settle AC {ac['phases']['setting']['settling_time_s']} "
+                  f"AAC {aac['phases']['setting']['settling_time_s']}  drive RMS "
+                  f"AC {ac['phases']['drive']['rms_error_N']:.2f} "
+                  f"AAC {aac['phases']['drive']['rms_error_N']:.2f}")
+        return
     best = (float("inf"), None)
     for i in range(n):
         p = sample(rng)

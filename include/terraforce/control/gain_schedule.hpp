@@ -31,7 +31,7 @@ struct AacParams {
   double vm = 1.0;  //!< WMC gain: k_WMC = vm * min(|omega_cur / omega_set|, 1) [-]
   // NST (eqs. 22-23): thresholds on c_NST = c_est / c0 [-] and the saturation values [-].
   double gs = 0.32;      //!< soft soil threshold, in (0, 1)
-  double vs = 5.7;       //!< k_NST for c_NST <= gs (soft soil: raise the gain)
+  double vs = 3.5;       //!< k_NST for c_NST <= gs (soft soil: raise the gain)
   double gh = 8.0;       //!< hard soil threshold, > 1
   double vh = 0.285;     //!< k_NST for c_NST >= gh (hard soil: lower the gain)
   double c0 = 1.2e4;     //!< default (nominal) stiffness [N/m]; c_est before any estimate
