@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "plot.hpp"
+#include "terraforce/core/error.hpp"
 #include "terraforce/io/benchmark_run.hpp"
 #include "terraforce/io/files.hpp"
 #include "terraforce/io/results.hpp"
@@ -27,7 +28,14 @@ struct CompareOptions {
 void run(const CompareOptions& o) {
   // Load (and validate) everything before simulating anything.
   std::vector<io::Scenario> scenarios;
-  for (const auto& path : o.scenarios) scenarios.push_back(io::load_scenario(path, o.sets));
+  for (const auto& path : o.scenarios) {
+    scenarios.push_back(io::load_scenario(path, o.sets));
+    for (std::size_t i = 0; i + 1 < scenarios.size(); ++i)
+      if (scenarios[i].name == scenarios.back().name)
+        throw ConfigError(fmt::format("{}: scenario name '{}' is also the name of {}; names must "
+                                      "differ (they name the result directories)",
+                                      path, scenarios.back().name, o.scenarios[i]));
+  }
   std::vector<std::future<io::RunResult>> jobs;
   for (const auto& sc : scenarios) {
     for (auto type : {control::ControllerType::kAc, control::ControllerType::kAac}) {

@@ -27,13 +27,14 @@ struct IndentOptions {
 // z in the file is the lowest point's coordinate (down positive); the model takes the depth
 // below the undisturbed surface, D = z - z_g0 (MODEL.md 1), as `fit` does.
 model::PrescribedMotion read_motion(const std::string& path, double z_g0,
-                                    std::vector<double>& z_file) {
+                                    std::vector<double>& z_file, std::vector<int>& lines) {
   const io::CsvTable table = io::read_csv(path);
   const int ct = table.require_column("t");
   const int cz = table.require_column("z");
   const int co = table.column("omega");
   const int cv = table.column("v");
   io::require_increasing(table, ct);
+  lines = table.lines;
   model::PrescribedMotion m;
   for (const auto& row : table.rows) {
     m.t.push_back(row[static_cast<std::size_t>(ct)]);
@@ -48,7 +49,16 @@ model::PrescribedMotion read_motion(const std::string& path, double z_g0,
 void run(const IndentOptions& o) {
   const io::Scenario sc = io::load_scenario(o.scenario, o.sets);
   std::vector<double> z_file;  // written back as read
-  const model::PrescribedMotion motion = read_motion(o.trajectory, sc.plant.soil.z_g0, z_file);
+  std::vector<int> lines;
+  const model::PrescribedMotion motion =
+      read_motion(o.trajectory, sc.plant.soil.z_g0, z_file, lines);
+  const auto steps = model::count_substeps(motion, sc.experiment.dt);
+  if (steps.total > model::kMaxPrescribedSubsteps)
+    throw ConfigError(fmt::format(
+        "{}:{}: the trajectory needs {:.3g} plant steps of experiment.dt = {} s (limit {:.0e}; "
+        "the longest interval ends on this line): coarsen experiment.dt or split the file",
+        o.trajectory, lines[steps.widest], steps.total, sc.experiment.dt,
+        model::kMaxPrescribedSubsteps));
   const model::WheelSoil plant(sc.plant);
   sim::ForceSensor sensor(sc.sensor);
 

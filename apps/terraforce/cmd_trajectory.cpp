@@ -26,8 +26,10 @@ void run(const TrajectoryCliOptions& o) {
   const io::Scenario sc =
       o.scenario.empty() ? io::default_scenario(o.sets) : io::load_scenario(o.scenario, o.sets);
   const model::PrescribedMotion m = fit::make_loading_trajectory(o.plan, sc.plant);
+  // The file holds the lowest point's coordinate z (as indent and fit read it): D + z_g0.
   std::string csv = "t,z\n";
-  for (std::size_t i = 0; i < m.t.size(); ++i) csv += fmt::format("{},{}\n", m.t[i], m.z[i]);
+  for (std::size_t i = 0; i < m.t.size(); ++i)
+    csv += fmt::format("{},{}\n", m.t[i], m.z[i] + sc.plant.soil.z_g0);
   if (o.out.empty()) {
     std::fwrite(csv.data(), 1, csv.size(), stdout);
   } else {

@@ -302,6 +302,11 @@ void Solve(const SoilFitOptions& options, const SoilFitProblem& problem, SoilFit
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
   if (!options.IsValid(&error)) throw ConfigError(error);
+  if (const auto steps = model::count_substeps(problem.motion(), options.max_step);
+      steps.total > model::kMaxPrescribedSubsteps)
+    throw ConfigError(sample_where(problem.data(), steps.widest) + ": the data need " +
+                      fmt_g(steps.total) + " model steps of " + fmt_g(options.max_step) +
+                      " s per evaluation (limit 1e8; the longest interval ends here)");
   *summary = SoilFitSummary{};
   SoilFitSummary& out = *summary;
   out.num_samples = static_cast<int>(problem.size());

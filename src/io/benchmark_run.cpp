@@ -22,7 +22,7 @@ RunResult run_benchmark(const Scenario& scenario) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (ex.step(rows[i]) != sim::ExperimentStatus::kOk)
       throw NumericalError(
-          fmt::format("{} ({}): simulation blew up (non-finite state) at t = {} s; nothing written",
+          fmt::format("{} ({}): simulation blew up (non-finite or out-of-range state or measurement) at t = {} s; nothing written",
                       scenario.name, controller_name(scenario.controller.type),
                       static_cast<double>(i) * scenario.robot.cycle));
   }

@@ -85,6 +85,9 @@ CsvTable read_csv(const fs::path& path) {
       for (auto c : split(l)) {
         if (c.empty())
           throw ConfigError(fmt::format("{}:{}: empty column name", path.string(), lineno));
+        for (const auto& h : t.header)
+          if (h == c)
+            throw ConfigError(fmt::format("{}:{}: duplicate column '{}'", path.string(), lineno, c));
         t.header.emplace_back(c);
       }
       continue;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -23,9 +24,10 @@ struct Binding {
   std::function<std::string()> get;
 };
 
+// A number or bool must be a plain scalar: "1e7" (quoted) or !!str 1e7 is a string.
 template <typename T>
 bool scalar_as(const YAML::Node& n, T& out) {
-  if (!n.IsScalar()) return false;
+  if (!n.IsScalar() || n.Tag() != "?") return false;
   try {
     out = n.as<T>();
     return true;
@@ -229,6 +231,17 @@ class Loader {
   [[noreturn]] void rethrow(const ConfigError& e) const {
     auto it = origins_.find(e.key());
     if (it == origins_.end() && e.key() == "controller.cycle") it = origins_.find("robot.cycle");
+    if (it == origins_.end()) {
+      // A constraint between two keys (g0 < g1, cycle a multiple of dt): point at the other
+      // key the message names, if that is the one the user set.
+      const std::string msg = e.what();
+      for (auto o = origins_.begin(); o != origins_.end() && it == origins_.end(); ++o) {
+        const auto pos = msg.find(o->first);
+        const auto end = pos + o->first.size();
+        if (pos != std::string::npos && (end == msg.size() || msg[end] == ' ' || msg[end] == ':'))
+          it = o;
+      }
+    }
     if (it != origins_.end()) throw ConfigError(e.key(), it->second + ": " + e.what());
     if (!file_.empty()) throw ConfigError(e.key(), file_ + ": " + e.what());
     throw e;
@@ -269,10 +282,14 @@ class Loader {
 
   void walk(const YAML::Node& map, const std::string& prefix) {
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar())
+        throw ConfigError(fmt::format("{}:{}: keys must be names", file_, line(kv.first)));
       const std::string name = kv.first.as<std::string>();
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       const YAML::Node& value = kv.second;
       const std::string at = fmt::format("{}:{}", file_, line(kv.first));
+      if (auto seen = origins_.find(key); seen != origins_.end())
+        throw ConfigError(key, fmt::format("{}: {} given twice (first at {})", at, key, seen->second));
       if (Binding* b = find(key)) {
         if (!b->set(value))
           throw ConfigError(key, fmt::format("{}: {} must be {}", at, key, b->type));
@@ -294,8 +311,28 @@ class Loader {
   Origins origins_;
 };
 
+// A name becomes a directory name in results: letters, digits, '_', '-', '.'; no leading '.'.
+bool safe_name(const std::string& name) {
+  if (name.empty() || name.front() == '.') return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
+  return true;
+}
+
+std::string sanitized(std::string name) {
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
+  if (name.empty() || name.front() == '.') name.insert(name.begin(), '_');
+  return name;
+}
+
 Scenario finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides) {
   for (const auto& kv : overrides) loader.apply_override(kv);
+  if (!safe_name(s.name))
+    loader.rethrow(ConfigError("name", "name = '" + s.name +
+                                           "': must be letters, digits, '_', '-' or '.' and not "
+                                           "start with '.' (it names the results directory)"));
   s.controller.cycle = s.robot.cycle;  // the controller runs at the RSI cycle
   try {
     validate(s);
@@ -314,7 +351,7 @@ void validate(const Scenario& s) {
 Scenario load_scenario(const std::filesystem::path& path,
                        const std::vector<std::string>& overrides) {
   Scenario s;
-  s.name = path.stem().string();
+  s.name = sanitized(path.stem().string());
   Loader loader(s);
   loader.load_file(path);
   return finish(s, loader, overrides);
@@ -335,7 +372,9 @@ std::string to_yaml(const Scenario& scenario) {
   for (const auto& [key, value] : loader.values()) {
     const auto dot = key.find('.');
     if (dot == std::string::npos) {
-      out += fmt::format("{}: \"{}\"\n", key, value);
+      YAML::Emitter quoted;
+      quoted << YAML::DoubleQuoted << value;
+      out += fmt::format("{}: {}\n", key, quoted.c_str());
       continue;
     }
     const std::string sec = key.substr(0, dot);

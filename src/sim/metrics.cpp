@@ -73,7 +73,10 @@ ExperimentMetrics compute_metrics(const std::vector<TimeseriesRow>& rows, double
   out.setting = phase_metrics(rows, sb, se, z_g0, true);
   out.drive = phase_metrics(rows, db, de, z_g0, false);
   out.stop = phase_metrics(rows, pb, pe, z_g0, false);
-  out.overall = phase_metrics(rows, 0, rows.size(), z_g0, true);
+  out.overall = phase_metrics(rows, 0, rows.size(), z_g0, false);
+  // Overshoot and impact are setting-phase figures (MODEL.md 7); overall reports the same.
+  out.overall.overshoot_N = out.setting.overshoot_N;
+  out.overall.impact_speed_mps = out.setting.impact_speed_mps;
   return out;
 }
 

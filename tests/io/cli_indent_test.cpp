@@ -78,8 +78,30 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ragged", "", "t,z\n0,0\n1\n", "", "traj.csv:3: 1 cells, header has 2 columns"},
         BadCase{"order", "", "t,z\n0,0\n1,0.01\n1,0.02\n", "",
                 "traj.csv:4: column 't' must increase"},
-        BadCase{"empty", "", "t,z\n", "", "traj.csv: no data rows"}),
+        BadCase{"empty", "", "t,z\n", "", "traj.csv: no data rows"},
+        BadCase{"dupcol", "", "t,z,z\n0,0,0\n", "", "traj.csv:1: duplicate column 'z'"},
+        BadCase{"huge_gap", "", "t,z\n0,0\n1e9,0.01\n", "",
+                "traj.csv:3: the trajectory needs 1e+12 plant steps"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(CliIndent, TrajectoryIndentAgreeOnTheSurfaceHeight) {
+  // trajectory writes coordinates, indent reads them: a shifted surface shifts the whole plan.
+  const fs::path dir = temp_dir("indent_zg0");
+  write_text(dir / "s.yaml", "soil:\n  z_g0: 0.05\n");
+  ASSERT_EQ(run_cli("trajectory " + (dir / "s.yaml").string() + " --out " + (dir / "t.csv").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_cli("indent " + (dir / "s.yaml").string() + " --trajectory " +
+                    (dir / "t.csv").string() + " --out " + (dir / "f.csv").string())
+                .exit_code,
+            0);
+  const io::CsvTable plan = io::read_csv(dir / "t.csv");
+  EXPECT_LT(plan.rows.front()[1], 0.05);  // starts above the surface at z_g0 = 0.05
+  const io::CsvTable f = io::read_csv(dir / "f.csv");
+  double f_max = 0;
+  for (const auto& row : f.rows) f_max = std::max(f_max, row[2]);
+  EXPECT_GT(f_max, 50.0);
+}
 
 TEST(CliIndent, HelpExplainsTheCommand) {
   const auto r = run_cli("indent --help");

@@ -27,9 +27,10 @@ class ScenarioFile : public ::testing::Test {
     try {
       (void)load_scenario(p, sets);
     } catch (const ConfigError& e) {
-      const std::string msg = e.what();
-      const std::string prefix = p.string() + ":";
-      return msg.rfind(prefix, 0) == 0 ? "FILE:" + msg.substr(prefix.size()) : msg;
+      std::string msg = e.what();
+      for (auto pos = msg.find(p.string()); pos != std::string::npos; pos = msg.find(p.string()))
+        msg.replace(pos, p.string().size(), "FILE");
+      return msg;
     }
     return "no error";
   }
@@ -124,6 +125,30 @@ TEST_F(ScenarioFile, WrongTypesAreErrors) {
   EXPECT_NE(error_of("soil: {c1: 1\n").find("YAML syntax error"), std::string::npos);
 }
 
+TEST_F(ScenarioFile, DuplicateQuotedAndNonScalarKeysAreErrors) {
+  EXPECT_EQ(error_of("soil:\n  c1: 1e7\n  c1: 2e7\n"), "FILE:3: soil.c1 given twice (first at FILE:2)");
+  EXPECT_NE(error_of("wheel:\n  grousers.count: 3\n  grousers:\n    count: 4\n")
+                .find("FILE:4: wheel.grousers.count given twice"),
+            std::string::npos);
+  EXPECT_EQ(error_of("soil:\n  c1: \"1e7\"\n"), "FILE:2: soil.c1 must be a number");
+  EXPECT_EQ(error_of("soil:\n  c1: !!str 1e7\n"), "FILE:2: soil.c1 must be a number");
+  EXPECT_EQ(error_of("? [a]\n: 1\n"), "FILE:1: keys must be names");
+}
+
+TEST_F(ScenarioFile, ConstraintsBetweenKeysPointAtTheKeyTheUserSet) {
+  EXPECT_EQ(error_of("controller:\n  aac:\n    g1: 0.01\n"),
+            "FILE:3: controller.aac.g0 = 0.05: must be < controller.aac.g1 = 0.01");
+  EXPECT_EQ(error_of("robot:\n  cycle: 0.0045\n"),
+            "FILE:2: experiment.dt = 0.001: robot.cycle = 0.0045 must be a whole multiple of it");
+}
+
+TEST_F(ScenarioFile, NamesMustBeSafeDirectoryNames) {
+  EXPECT_NE(error_of("name: ../escaped\n").find("FILE:1: name = '../escaped': must be"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: a/b\n").find("must be letters"), std::string::npos);
+  EXPECT_EQ(load_scenario(write("name: ok-name_1.2\n")).name, "ok-name_1.2");
+}
+
 TEST_F(ScenarioFile, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(error_of("", {"soil.c1=-5"}), "--set soil.c1=-5: soil.c1 = -5: must be > 0");
   EXPECT_EQ(error_of("", {"soil.c7=1"}), "--set soil.c7=1: unknown key 'soil.c7'");
@@ -151,6 +176,7 @@ TEST(ScenarioYaml, RoundTripsThroughToYaml) {
   EXPECT_EQ(to_yaml(r), to_yaml(s));
   EXPECT_EQ(r.plant.soil.c1, 3.5e7);
   EXPECT_EQ(r.sensor.seed, 7u);
+  EXPECT_EQ(r.description, s.description);
   EXPECT_EQ(scenario_keys().size(), 55u);
 }
 

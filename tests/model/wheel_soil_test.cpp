@@ -78,12 +78,28 @@ TEST(WheelSoil, FullSlipDigsInWithoutBound) {
   const WheelSoil plant(p);
   WheelSoil::State s;
   WheelSoilOutput out;
+  // The wheel follows the receding surface (as the force controller does): depth = d_tot + w.
   double e_prev = 0.0;
   for (int k = 0; k < 5; ++k) {
-    for (int i = 0; i < 1000; ++i) (void)plant.step(s, {0.03, 1.0, 0.0}, 1e-3, out);
-    EXPECT_GT(s.e, e_prev + 0.9 * 0.05 * 0.125 * 1.0);  // k_s r omega per second
+    for (int i = 0; i < 1000; ++i) (void)plant.step(s, {s.permanent() + 1e-4, 1.0, 0.0}, 1e-3, out);
+    EXPECT_NEAR(s.e - e_prev, 0.05 * 0.125 * 1.0, 1e-12);  // k_s r omega per second, no bound
     e_prev = s.e;
   }
+  EXPECT_GT(out.force, 0.0);
+}
+
+TEST(WheelSoil, AWheelOutOfContactDoesNotDig) {
+  WheelSoilParams p = plant_params();
+  p.motion.slip_sinkage_k = 0.05;
+  const WheelSoil plant(p);
+  WheelSoil::State s;
+  WheelSoilOutput out;
+  for (double z = 0; z <= 0.01; z += 1e-4) (void)plant.step(s, {z, 0, 0}, 1e-3, out);
+  const double e0 = s.e;
+  // Lifted above the current surface (but still below z_g0) and spinning: no contact, no digging.
+  for (int i = 0; i < 5000; ++i) (void)plant.step(s, {0.002, 1.0, 0.0}, 1e-3, out);
+  EXPECT_EQ(out.force, 0.0);
+  EXPECT_EQ(s.e, e0);
 }
 
 TEST(WheelSoil, ExtensionsOffGiveThePaperModel) {

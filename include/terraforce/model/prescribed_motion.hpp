@@ -4,6 +4,7 @@
 //! forward model): the plant steps at most `dt` apart, with depth, wheel speed and travel speed
 //! interpolated linearly between the given samples; one result per sample.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -19,6 +20,30 @@ struct PrescribedMotion {
   std::vector<double> omega;  //!< wheel angular speed [rad/s] (optional)
   std::vector<double> v;      //!< horizontal speed [m/s] (optional)
 };
+
+/// The number of plant steps run_prescribed() takes for `motion` at `dt`, and the sample that
+/// ends the longest interval, so callers can refuse a motion that would run for ages.
+struct SubstepCount {
+  double total = 0.0;       //!< plant steps in all
+  std::size_t widest = 0;   //!< index of the sample ending the longest interval
+};
+
+inline SubstepCount count_substeps(const PrescribedMotion& motion, double dt) {
+  SubstepCount c;
+  double widest = 0.0;
+  for (std::size_t i = 1; i < motion.t.size(); ++i) {
+    const double steps = std::max(1.0, std::ceil((motion.t[i] - motion.t[i - 1]) / dt - 1e-9));
+    c.total += steps;
+    if (steps > widest) {
+      widest = steps;
+      c.widest = i;
+    }
+  }
+  return c;
+}
+
+/// Upper bound on the plant steps of one prescribed-motion run (about 10 s of computing).
+inline constexpr double kMaxPrescribedSubsteps = 1e8;
 
 /// Runs `plant` from a virgin state along `motion`, calling `sink(i, output, state)` at every
 /// sample i. Between samples the interval is cut into ceil(dt_i / dt) equal sub-steps.

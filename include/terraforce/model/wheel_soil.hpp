@@ -85,8 +85,8 @@ class BasicWheelSoil {
       s.q *= keep;
       s.e *= keep;
     }
-    if (m.slip_sinkage_k > 0.0 && out.geometry.sinkage > 0.0) {
-      // Only a wheel in the soil digs.
+    if (m.slip_sinkage_k > 0.0 && T(in.depth) > s.permanent()) {
+      // Only a wheel touching the current surface (z_g0 + d_tot) digs.
       s.e += T(m.slip_sinkage_k * std::abs(w.radius * in.omega - in.v) * dt);
     }
     const T depth(in.depth);
