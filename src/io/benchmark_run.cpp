@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "terraforce/core/error.hpp"
 #include "terraforce/io/files.hpp"
 #include "terraforce/io/results.hpp"
 
@@ -17,20 +18,16 @@ Scenario with_controller(Scenario scenario, control::ControllerType type) {
 }
 
 RunResult run_benchmark(const Scenario& scenario) {
-  sim::Experiment ex(scenario);
-  std::vector<sim::TimeseriesRow> rows(static_cast<std::size_t>(ex.cycles()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (ex.step(rows[i]) != sim::ExperimentStatus::kOk)
-      throw NumericalError(
-          fmt::format("{} ({}): simulation blew up (non-finite or out-of-range state or measurement) at t = {} s; nothing written",
-                      scenario.name, controller_name(scenario.controller.type),
-                      static_cast<double>(i) * scenario.robot.cycle));
-  }
   RunResult r;
   r.scenario = scenario.name;
   r.controller = controller_name(scenario.controller.type);
-  r.metrics = sim::compute_metrics(rows, scenario.plant.soil.z_g0, ex.aborted());
-  r.rows = std::move(rows);
+  bool aborted = false;
+  try {
+    r.rows = sim::run_experiment(scenario, &aborted);
+  } catch (const NumericalError& e) {
+    throw NumericalError(fmt::format("{} ({}): {}", r.scenario, r.controller, e.what()));
+  }
+  r.metrics = sim::compute_metrics(r.rows, scenario.plant.soil.z_g0, aborted);
   return r;
 }
 

@@ -125,15 +125,17 @@ ExperimentStatus Experiment::step(TimeseriesRow& row) noexcept {
   return ExperimentStatus::kOk;
 }
 
-std::vector<TimeseriesRow> run_experiment(const ExperimentConfig& config) {
+std::vector<TimeseriesRow> run_experiment(const ExperimentConfig& config, bool* aborted) {
   Experiment ex(config);
   std::vector<TimeseriesRow> rows(static_cast<std::size_t>(ex.cycles()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (ex.step(rows[i]) != ExperimentStatus::kOk)
-      throw NumericalError(
-          fmt::format("simulation blew up (non-finite state) at t = {} s; no results written",
-                      static_cast<double>(i) * config.robot.cycle));
+      throw NumericalError(fmt::format(
+          "simulation blew up (non-finite or out-of-range state or measurement) at t = {} s; "
+          "nothing written",
+          static_cast<double>(i) * config.robot.cycle));
   }
+  if (aborted != nullptr) *aborted = ex.aborted();
   return rows;
 }
 

@@ -40,9 +40,7 @@ PhaseMetrics phase_metrics(const std::vector<TimeseriesRow>& rows, std::size_t b
   }
   m.final_sinkage_m = rows[end - 1].z_w - z_g0;
   if (with_setting_figures) {
-    double f_max = 0.0;
-    for (std::size_t i = begin; i < end; ++i) f_max = std::max(f_max, rows[i].F);
-    m.overshoot_N = std::max(0.0, f_max - rows[begin].f_des);
+    m.overshoot_N = std::max(0.0, m.max_force_N - rows[begin].f_des);
     for (std::size_t i = begin; i < end; ++i) {
       if (rows[i].F > 0.0) {
         // The row holds the state at the cycle's start; contact began during the cycle before.

@@ -89,6 +89,8 @@ class Experiment {
 };
 
 /// Runs a whole experiment; throws NumericalError on blow-up (nothing is returned then).
-std::vector<TimeseriesRow> run_experiment(const ExperimentConfig& config);
+/// `aborted`, if given, receives whether the controller hit its force limit.
+std::vector<TimeseriesRow> run_experiment(const ExperimentConfig& config,
+                                          bool* aborted = nullptr);
 
 }  // namespace terraforce::sim
